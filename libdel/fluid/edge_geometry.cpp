@@ -49,17 +49,30 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
                                 << ") has non-positive volume " << det / 6.0 << ": the mesh is tangled");
     const double vol = det / 6.0;
     volume += vol;
-    for (int p = 0; p < 6; ++p) {
-      const int la = tet_edge_pair[p][0], lb = tet_edge_pair[p][1];
-      const Index e = topo.tet_edge(c, p);
+    // The six edges written out (tet_edge_pair order), the orientation sign as arithmetic: the
+    // data-dependent branch "low -> high" mispredicted on half the edges and cost more than the
+    // cross products (perf, coarse FX-35 mesh). Same operations, same rounding as before.
+    const Index* te = &topo.tet_edge(c, 0);
+    const double m20 = vol / 20.0;
+    auto add_edge = [&](int p, int la, int lb) {
       // eta for edge (low -> high): V/4 (grad phi_high - grad phi_low) = (g_high - g_low) / 24.
-      const double s = v[la] < v[lb] ? 1.0 / 24.0 : -1.0 / 24.0;
-      for (int j = 0; j < 3; ++j) ep[3 * e + j] += s * (g[lb][j] - g[la][j]);
-      mass_edge[static_cast<std::size_t>(e)] += vol / 20.0;
-    }
+      const double s = static_cast<double>(2 * static_cast<int>(v[la] < v[lb]) - 1) * (1.0 / 24.0);
+      double* eq = ep + 3 * te[p];
+      eq[0] += s * (g[lb][0] - g[la][0]);
+      eq[1] += s * (g[lb][1] - g[la][1]);
+      eq[2] += s * (g[lb][2] - g[la][2]);
+      mass_edge[static_cast<std::size_t>(te[p])] += m20;
+    };
+    add_edge(0, 0, 1);
+    add_edge(1, 0, 2);
+    add_edge(2, 0, 3);
+    add_edge(3, 1, 2);
+    add_edge(4, 1, 3);
+    add_edge(5, 2, 3);
+    const double m10 = vol / 10.0, m4 = vol / 4.0;
     for (int j = 0; j < 4; ++j) {
-      mass_diag[static_cast<std::size_t>(v[j])] += vol / 10.0;
-      mass_lumped[static_cast<std::size_t>(v[j])] += vol / 4.0;
+      mass_diag[static_cast<std::size_t>(v[j])] += m10;
+      mass_lumped[static_cast<std::size_t>(v[j])] += m4;
     }
   }
 

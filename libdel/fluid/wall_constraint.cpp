@@ -46,24 +46,51 @@ void WallConstraint::update(const EdgeTopology& topo, const EdgeGeometry& geom, 
     n_normals.resize(node.size());
     tensor_.resize(node.size());
   }
-  for (auto& t : tensor_) t.setZero();
+  // Only nodes with a wall face that moved since the last call are recomputed: on a coupled run
+  // the tunnel walls never move, and their eigen-decompositions were a third of this function's
+  // cost. A face moved when one of its nodes' coordinates changed (exact comparison, so the
+  // result is bit for bit that of a full update).
+  const bool first = x_last_.size() != 3 * node.size();
+  if (first) x_last_.assign(3 * node.size(), 0.0);
+  stale_.assign(node.size(), 0);
+  moved_.assign(node.size(), 0);
+  for (std::size_t a = 0; a < node.size(); ++a) {
+    const Index v = node[a];
+    for (int j = 0; j < 3; ++j)
+      if (first || x(v, j) != x_last_[3 * a + static_cast<std::size_t>(j)]) moved_[a] = 1;
+    for (int j = 0; j < 3; ++j) x_last_[3 * a + static_cast<std::size_t>(j)] = x(v, j);
+  }
+  auto slot = [&](Index v) { return static_cast<std::size_t>(slot_[static_cast<std::size_t>(v)]); };
+  for (const auto& g : topo.group) {
+    if (!is_wall(g.kind)) continue;
+    for (Eigen::Index f = 0; f < g.face.rows(); ++f) {
+      const std::size_t a = slot(g.face(f, 0)), b = slot(g.face(f, 1)), c = slot(g.face(f, 2));
+      if (moved_[a] || moved_[b] || moved_[c]) stale_[a] = stale_[b] = stale_[c] = 1;
+    }
+  }
+  for (std::size_t a = 0; a < node.size(); ++a)
+    if (stale_[a]) tensor_[a].setZero();
   for (std::size_t gi = 0; gi < topo.group.size(); ++gi) {
     const auto& g = topo.group[gi];
     if (!is_wall(g.kind)) continue;
     for (Eigen::Index f = 0; f < g.face.rows(); ++f) {
+      const std::size_t sl[3] = {slot(g.face(f, 0)), slot(g.face(f, 1)), slot(g.face(f, 2))};
+      if (!stale_[sl[0]] && !stale_[sl[1]] && !stale_[sl[2]]) continue;
       const Eigen::Vector3d s = geom.group[gi].area_normal.row(f).transpose();
       const Eigen::Vector3d n = s / s.norm();
       const Eigen::Matrix3d nn = n * n.transpose();
       for (int j = 0; j < 3; ++j) {
+        if (!stale_[sl[j]]) continue;
         const Eigen::Vector3d a = x.row(g.face(f, j)).transpose();
         const Eigen::Vector3d b = x.row(g.face(f, (j + 1) % 3)).transpose();
         const Eigen::Vector3d c = x.row(g.face(f, (j + 2) % 3)).transpose();
-        tensor_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(g.face(f, j))])] += corner_angle(a, b, c) * nn;
+        tensor_[sl[j]] += corner_angle(a, b, c) * nn;
       }
     }
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
   for (std::size_t a = 0; a < node.size(); ++a) {
+    if (!stale_[a]) continue;
     es.compute(tensor_[a]);
     const auto& ev = es.eigenvalues();  // ascending
     const int count = 1 + (ev(1) > ridge_ratio * ev(2) ? 1 : 0) + (ev(0) > ridge_ratio * ev(2) ? 1 : 0);
@@ -77,7 +104,8 @@ void WallConstraint::update(const EdgeTopology& topo, const EdgeGeometry& geom, 
 
 std::size_t WallConstraint::bytes() const {
   return node.size() * sizeof(Index) + projector.size() * sizeof(double) + n_normals.size() * sizeof(int) +
-         moving.size() + slot_.size() * sizeof(Index) + tensor_.size() * sizeof(Eigen::Matrix3d);
+         moving.size() + slot_.size() * sizeof(Index) + tensor_.size() * sizeof(Eigen::Matrix3d) +
+         x_last_.size() * sizeof(double) + moved_.size() + stale_.size();
 }
 
 void apply_wall_constraint(const WallConstraint& c, const double* mesh_velocity, State& w) {

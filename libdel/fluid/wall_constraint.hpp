@@ -40,13 +40,16 @@ struct WallConstraint {
 
   /// Rebuilds the node list (first call) and the projectors from the current positions x and
   /// the face area vectors of `geom`. Allocates only on the first call (the moving-mesh path
-  /// calls it every stage).
+  /// calls it every stage). Recomputes only the nodes with a wall face that moved since the last
+  /// call, with the same result as a full update.
   void update(const EdgeTopology& topo, const EdgeGeometry& geom, const Points3& x, double ridge_ratio);
   [[nodiscard]] std::size_t bytes() const;
 
  private:
   std::vector<Index> slot_;              ///< per mesh node: its position in `node`, or -1
-  std::vector<Eigen::Matrix3d> tensor_;  ///< workspace: the normal tensors
+  std::vector<Eigen::Matrix3d> tensor_;  ///< the normal tensors (kept: static nodes reuse theirs)
+  std::vector<double> x_last_;           ///< 3 per node: its position at the last update
+  std::vector<char> moved_, stale_;      ///< workspace: node moved; node's tensor to recompute
 };
 
 /// Removes the constrained velocity components at the wall nodes, keeping rho and rho e:
