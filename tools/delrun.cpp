@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
   std::string max_wall;
   double cycles = del::flowrun::not_given;
   bool no_plot = false;
+  std::string mesh_update = "step";
   std::vector<std::string> inputs;
   std::string run_dir;
   bool structure_only = false;
@@ -118,7 +119,10 @@ int main(int argc, char** argv) {
   app.add_option("--max-wall", max_wall, "Stop with a checkpoint (exit 4) before this wall time: 3600, 90m, 12h")->group(cg);
   app.add_option("--status-seconds", co.status_seconds, "Wall seconds between updates of status.json")->capture_default_str()->group(cg);
   app.add_option("--snapshots-per-cycle", co.snapshots_per_cycle, "Flow snapshots per first-bending cycle (0: none)")->capture_default_str()->group(cg);
-  app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per stage")->capture_default_str()->group(cg);
+  app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per mesh move")->capture_default_str()->group(cg);
+  app.add_option("--mesh-update", mesh_update, "Mesh motion: 'stage' (every Runge-Kutta stage, METHOD.md 7) or 'step' (once per step: "
+                 "midpoint mesh for every stage, interpolated masses; two geometries and one spring move per step instead of five "
+                 "and four; docs/coupled-method.md)")->capture_default_str()->group(cg);
   app.add_option("--spring-tolerance", co.spring_tolerance, "Mesh motion: sweep to this relative tolerance instead (0: off)")->capture_default_str()->group(cg);
   app.add_option("--steady-drop", co.steady_drop, "Start-up: residual drop of the steady flow")->capture_default_str()->group(cg);
   app.add_option("--steady-max-steps", co.steady_max_steps, "Start-up: step limit of the steady flow")->capture_default_str()->group(cg);
@@ -150,6 +154,9 @@ int main(int argc, char** argv) {
       co.state_every = o.state_every;
       co.progress_every = fo.progress_every;
       co.plot = !no_plot;
+      DEL_REQUIRE(mesh_update == "stage" || mesh_update == "step",
+                  "--mesh-update '" << mesh_update << "': give 'stage' or 'step'");
+      co.mesh_update = mesh_update == "step" ? del::coupled::MeshUpdate::step : del::coupled::MeshUpdate::stage;
       co.plot_script = find_script("plot_response.py");
       fo.plot_script = find_script("plot_cp.py");
       const auto r = del::coupled::run_coupled(co, fo, o, ctx.provenance, ctx.log);

@@ -99,4 +99,56 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
   }
 }
 
+void EdgeGeometry::update_mass(const EdgeTopology& topo, const Points3& x) {
+  const Index n = topo.n_nodes;
+  DEL_REQUIRE(x.rows() == n, "positions have " << x.rows() << " rows for a mesh of " << n << " nodes");
+  mass_edge.assign(static_cast<std::size_t>(topo.n_edges()), 0.0);
+  mass_diag.assign(static_cast<std::size_t>(n), 0.0);
+  mass_lumped.assign(static_cast<std::size_t>(n), 0.0);
+  volume = 0.0;
+  const double* xp = x.data();
+  for (Index c = 0; c < topo.n_tets(); ++c) {
+    const Index* v = &topo.tet(c, 0);
+    const double* x0 = xp + 3 * v[0];
+    double a[3], b[3], d[3];
+    for (int j = 0; j < 3; ++j) {
+      a[j] = xp[3 * v[1] + j] - x0[j];
+      b[j] = xp[3 * v[2] + j] - x0[j];
+      d[j] = xp[3 * v[3] + j] - x0[j];
+    }
+    // det = a . (b x d), written as update() writes it (a . g1) for the same rounding.
+    const double g10 = b[1] * d[2] - b[2] * d[1], g11 = b[2] * d[0] - b[0] * d[2], g12 = b[0] * d[1] - b[1] * d[0];
+    const double det = a[0] * g10 + a[1] * g11 + a[2] * g12;
+    DEL_CHECK(det > 0.0, "tet " << c << " (nodes " << v[0] << ", " << v[1] << ", " << v[2] << ", " << v[3]
+                                << ") has non-positive volume " << det / 6.0 << ": the mesh is tangled");
+    const double vol = det / 6.0;
+    volume += vol;
+    const Index* te = &topo.tet_edge(c, 0);
+    const double m20 = vol / 20.0, m10 = vol / 10.0, m4 = vol / 4.0;
+    for (int p = 0; p < 6; ++p) mass_edge[static_cast<std::size_t>(te[p])] += m20;
+    for (int j = 0; j < 4; ++j) {
+      mass_diag[static_cast<std::size_t>(v[j])] += m10;
+      mass_lumped[static_cast<std::size_t>(v[j])] += m4;
+    }
+  }
+  mass_lumped_inv.resize(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) mass_lumped_inv[static_cast<std::size_t>(i)] = 1.0 / mass_lumped[static_cast<std::size_t>(i)];
+}
+
+void EdgeGeometry::interpolate_mass(const EdgeGeometry& m0, const EdgeGeometry& m1, double a) {
+  DEL_REQUIRE(m0.mass_edge.size() == m1.mass_edge.size() && m0.mass_diag.size() == m1.mass_diag.size(),
+              "mass interpolation between geometries of different meshes");
+  const double b = 1.0 - a;
+  auto mix = [&](const std::vector<double>& p, const std::vector<double>& q, std::vector<double>& out) {
+    out.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) out[i] = b * p[i] + a * q[i];
+  };
+  mix(m0.mass_edge, m1.mass_edge, mass_edge);
+  mix(m0.mass_diag, m1.mass_diag, mass_diag);
+  mix(m0.mass_lumped, m1.mass_lumped, mass_lumped);
+  mass_lumped_inv.resize(mass_lumped.size());
+  for (std::size_t i = 0; i < mass_lumped.size(); ++i) mass_lumped_inv[i] = 1.0 / mass_lumped[i];
+  volume = b * m0.volume + a * m1.volume;
+}
+
 }  // namespace del::fluid

@@ -41,6 +41,12 @@ struct EdgeGeometry {
   /// topology; later calls reuse the arrays (the moving-mesh path calls this every stage).
   /// Fails (exit 1) if a tet has non-positive volume, naming it.
   void update(const EdgeTopology& topo, const Points3& x);
+  /// Only the mass entries and the volume for positions x (eta, normals untouched), with the same
+  /// arithmetic as `update`, so both give the same mass bit for bit. Same failure on a bad tet.
+  void update_mass(const EdgeTopology& topo, const Points3& x);
+  /// Mass entries (1 - a) m0 + a m1 of two geometries of the same topology (a = 1 gives m1
+  /// exactly), and their lumped inverse: the stage masses of the per-step moving mesh.
+  void interpolate_mass(const EdgeGeometry& m0, const EdgeGeometry& m1, double a);
 };
 
 }  // namespace del::fluid

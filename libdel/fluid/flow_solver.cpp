@@ -37,6 +37,7 @@ void FlowSolver::refresh_geometry() {
 void FlowSolver::set_mesh(const Points3& x) {
   x_ = x;
   moving_ = false;
+  per_step_ = false;
   refresh_geometry();
 }
 
@@ -46,7 +47,37 @@ void FlowSolver::set_mesh(const Points3& x, const Points3& mesh_velocity) {
   x_ = x;
   u_mesh_ = mesh_velocity;
   moving_ = true;
+  per_step_ = false;
   refresh_geometry();
+  // The start mass of a following per-step move is this mesh's (bit for bit what update_mass gives).
+  mass_n_.mass_edge = geom_.mass_edge;
+  mass_n_.mass_diag = geom_.mass_diag;
+  mass_n_.mass_lumped = geom_.mass_lumped;
+  mass_n_.mass_lumped_inv = geom_.mass_lumped_inv;
+  mass_n_.volume = geom_.volume;
+}
+
+void FlowSolver::set_step_mesh(const Points3& x_mid, const Points3& mesh_velocity, const Points3& x_end) {
+  DEL_REQUIRE(moving_ && !mass_n_.mass_lumped.empty(),
+              "FlowSolver: set_step_mesh needs the start mesh set with set_mesh(x, u) first");
+  DEL_REQUIRE(x_mid.rows() == topo_.n_nodes && mesh_velocity.rows() == topo_.n_nodes && x_end.rows() == topo_.n_nodes,
+              "step mesh arrays have " << x_mid.rows() << ", " << mesh_velocity.rows() << ", " << x_end.rows()
+                                       << " rows for " << topo_.n_nodes << " nodes");
+  x_ = x_mid;
+  u_mesh_ = mesh_velocity;
+  refresh_geometry();
+  {
+    Scope t(timings.geometry);
+    mass_e_.update_mass(topo_, x_end);
+  }
+  per_step_ = true;
+}
+
+void FlowSolver::end_step_mesh(const Points3& x_end, const Points3& u_end) {
+  DEL_REQUIRE(per_step_, "FlowSolver: end_step_mesh without set_step_mesh");
+  std::swap(mass_n_, mass_e_);
+  x_ = x_end;
+  u_mesh_ = u_end;
 }
 
 void FlowSolver::update_primitives(State& w) {
@@ -77,9 +108,10 @@ void FlowSolver::begin_step(State& w) {
     Scope t(timings.mass);
     if (opt_.lumped_mass) {
       mw0_.resize(n_vars, w.cols());
-      for (Index i = 0; i < topo_.n_nodes; ++i) mw0_.col(i) = geom_.mass_lumped[static_cast<std::size_t>(i)] * w0_.col(i);
+      const auto& m0 = mass_start().mass_lumped;
+      for (Index i = 0; i < topo_.n_nodes; ++i) mw0_.col(i) = m0[static_cast<std::size_t>(i)] * w0_.col(i);
     } else {
-      mass_product(topo_, geom_, w0_, mw0_);
+      mass_product(topo_, mass_start(), w0_, mw0_);
     }
   }
 }
@@ -108,7 +140,7 @@ void FlowSolver::stage_residual(int k, State& w) {
   if (k == 1) {
     double acc[2] = {0.0, static_cast<double>(topo_.n_owned)};
     for (Index i = 0; i < topo_.n_owned; ++i) {
-      const double v = r_(0, i) / geom_.mass_lumped[static_cast<std::size_t>(i)];
+      const double v = r_(0, i) / mass_start().mass_lumped[static_cast<std::size_t>(i)];
       acc[0] += v * v;
     }
     reduce_.sum(std::span<double>(acc, 2));
@@ -119,7 +151,8 @@ void FlowSolver::stage_residual(int k, State& w) {
 
 void FlowSolver::solve_mass_and_update(const State& rhs, double scale, State& w) {
   const Index n = topo_.n_nodes;
-  const double* inv = geom_.mass_lumped_inv.data();
+  const EdgeGeometry& mass = mass_stage();
+  const double* inv = mass.mass_lumped_inv.data();
   const double* bp = rhs.data();
   const double* w0 = w0_.data();
   double* wp = w.data();
@@ -146,7 +179,7 @@ void FlowSolver::solve_mass_and_update(const State& rhs, double scale, State& w)
   for (int s = 1; s <= sweeps; ++s) {
     if (constrain) constrain_increment(walls_, dw_);
     halo_.exchange(field(dw_));
-    mass_defect(topo_, geom_, dw_, tmp_);
+    mass_defect(topo_, mass, dw_, tmp_);
     if (s < sweeps) {
       for (Index i = 0; i < n; ++i)
         for (int c = 0; c < 5; ++c) {
@@ -168,12 +201,28 @@ void FlowSolver::stage_update(int k, State& w, double dt) {
     if (!moving_) {  // M(k) = M(0): solve M dW' = R, W = W(0) - a dW'
       solve_mass_and_update(r_, -a, w);
     } else {  // M(k) dW = (M(0) - M(k)) W(0) - a R
+      const EdgeGeometry& mk = mass_stage();
       rhs_.resize(n_vars, topo_.n_nodes);
-      if (opt_.lumped_mass) {
+      if (per_step_) {
+        // M(0) - M(k) = alpha_k (M[n] - M_end): the product (M[n] - M_end) W(0) once per step.
+        const double ak = rk_alpha[static_cast<std::size_t>(k - 1)];
+        mass_k_.interpolate_mass(mass_n_, mass_e_, ak);
+        if (k == 1) {
+          if (opt_.lumped_mass) {
+            dmw0_.resize(n_vars, topo_.n_nodes);
+            for (Index i = 0; i < topo_.n_nodes; ++i)
+              dmw0_.col(i) = mw0_.col(i) - mass_e_.mass_lumped[static_cast<std::size_t>(i)] * w0_.col(i);
+          } else {
+            mass_product(topo_, mass_e_, w0_, tmp_);
+            dmw0_ = mw0_ - tmp_;
+          }
+        }
+        rhs_ = ak * dmw0_ - a * r_;
+      } else if (opt_.lumped_mass) {
         for (Index i = 0; i < topo_.n_nodes; ++i)
-          rhs_.col(i) = mw0_.col(i) - geom_.mass_lumped[static_cast<std::size_t>(i)] * w0_.col(i) - a * r_.col(i);
+          rhs_.col(i) = mw0_.col(i) - mk.mass_lumped[static_cast<std::size_t>(i)] * w0_.col(i) - a * r_.col(i);
       } else {
-        mass_product(topo_, geom_, w0_, tmp_);
+        mass_product(topo_, mk, w0_, tmp_);
         rhs_ = mw0_ - tmp_ - a * r_;
       }
       solve_mass_and_update(rhs_, 1.0, w);
@@ -239,8 +288,10 @@ std::size_t FlowSolver::bytes() const {
   for (const auto& g : topo_.group) b += mat(g.face) + mat(g.face_local) + vec(g.node);
   b += mat(geom_.eta) + vec(geom_.mass_edge) + vec(geom_.mass_diag) + vec(geom_.mass_lumped);
   for (const auto& g : geom_.group) b += mat(g.area_normal) + mat(g.node_normal);
+  for (const EdgeGeometry* m : {&mass_n_, &mass_e_, &mass_k_})
+    b += vec(m->mass_edge) + vec(m->mass_diag) + vec(m->mass_lumped) + vec(m->mass_lumped_inv);
   b += mat(x_) + mat(u_mesh_);
-  for (const State* s : {&w0_, &mw0_, &r_, &d_, &lap_, &dw_, &rhs_, &tmp_}) b += mat(*s);
+  for (const State* s : {&w0_, &mw0_, &dmw0_, &r_, &d_, &lap_, &dw_, &rhs_, &tmp_}) b += mat(*s);
   b += vec(prim_) + vec(sensor_) + vec(sensor_den_) + vec(dt_node_);
   for (const auto& f : far_state_) b += vec(f);
   b += walls_.bytes();

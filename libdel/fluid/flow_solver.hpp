@@ -47,7 +47,22 @@ class FlowSolver {
   /// Fixed mesh at positions x (mesh velocity zero).
   void set_mesh(const Points3& x);
   /// Moving mesh: positions and mesh velocities (both n x 3), recomputing geometry and mass.
+  /// Also the start mass M[n] of the per-step mode below.
   void set_mesh(const Points3& x, const Points3& mesh_velocity);
+
+  /// Per-step moving mesh (the coupled run's `--mesh-update step`), after begin_step and before
+  /// the first stage: every stage's residual on the step's midpoint mesh x_mid with the step's
+  /// mesh velocity u = (x_end - x[n]) / dt, and the mass of stage k interpolated between the
+  /// step's end meshes, M(k) = (1 - alpha_k) M(x[n]) + alpha_k M(x_end). A uniform flow then stays
+  /// uniform in every stage exactly when M(x_end) - M(x[n]) = dt (flux of u on x_mid), which the
+  /// midpoint rule meets to O(dt^3): the discrete geometric conservation law of the second-order
+  /// ALE schemes (Lesoinne & Farhat, Comput. Methods Appl. Mech. Engrg. 134 (1996) 71-90;
+  /// Koobus & Farhat, CMAME 170 (1999) 103-129). Two geometries per step instead of five.
+  void set_step_mesh(const Points3& x_mid, const Points3& mesh_velocity, const Points3& x_end);
+  /// Ends a per-step move: M(x_end) becomes the next step's start mass, and x_end with u_end
+  /// (the motion's velocity there) is what the next time step sees, as set_mesh(x_end, u_end)
+  /// would leave it (no geometry is computed: the next set_step_mesh replaces it).
+  void end_step_mesh(const Points3& x_end, const Points3& u_end);
 
   /// Global dt = cfl * min_i dt*_i over all ranks (METHOD.md section 2).
   [[nodiscard]] double stable_time_step(State& w);
@@ -93,6 +108,10 @@ class FlowSolver {
   /// w = w0_ + scale * x.
   void solve_mass_and_update(const State& rhs, double scale, State& w);
   [[nodiscard]] const double* mesh_velocity() const { return moving_ ? u_mesh_.data() : nullptr; }
+  /// The mass of the step's start (M(0)) and of the current stage: the geometry's own, or in
+  /// per-step mode the start mass and the interpolated stage mass.
+  [[nodiscard]] const EdgeGeometry& mass_start() const { return per_step_ ? mass_n_ : geom_; }
+  [[nodiscard]] const EdgeGeometry& mass_stage() const { return per_step_ ? mass_k_ : geom_; }
   par::NodalField field(State& s) { return {s.data(), n_vars, static_cast<Index>(s.cols())}; }
 
   EdgeTopology topo_;
@@ -106,8 +125,10 @@ class FlowSolver {
   Points3 x_, u_mesh_;
   bool moving_ = false;
   bool mesh_set_ = false;
+  bool per_step_ = false;   ///< set_step_mesh called for the current step
+  EdgeGeometry mass_n_, mass_e_, mass_k_;  ///< per-step mode: masses at x[n], x_end, stage k
 
-  State w0_, mw0_, r_, d_, lap_, dw_, rhs_, tmp_;
+  State w0_, mw0_, dmw0_, r_, d_, lap_, dw_, rhs_, tmp_;
   std::vector<double> prim_, sensor_, sensor_den_, dt_node_;
   std::vector<std::vector<Primitive>> far_state_;
   double residual_rms_ = 0.0;

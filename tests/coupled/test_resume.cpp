@@ -100,6 +100,20 @@ BOOST_AUTO_TEST_CASE(kill_9_after_a_checkpoint_and_resume_continues_exactly) {
   require_same_history(ref, run);
 }
 
+// The per-stage mesh mode (the default is per step) resumes exactly too.
+BOOST_AUTO_TEST_CASE(sigterm_and_resume_with_the_mesh_moved_every_stage) {
+  const Chain& c = chain();
+  const std::string args = run_args + "--mesh-update stage ";
+  const std::string ref = c.run_dir("uninterrupted-stage"), run = c.run_dir("sigterm-stage");
+  std::string err;
+  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + args + "-o " + ref, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + "--mesh-update stage --max-steps 250 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run,
+                           c.dir, &err) == 0, err);
+  // Stopped at 250 by --max-steps: the resume starts from the end-of-run checkpoint at 250.
+  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + args + "--resume -o " + run, c.dir, &err) == 0, err);
+  require_same_history(ref, run);
+}
+
 BOOST_AUTO_TEST_CASE(damaged_newest_checkpoint_is_skipped) {
   const Chain& c = chain();
   const std::string ref = reference(), run = c.run_dir("damaged");

@@ -30,12 +30,15 @@ BOOST_AUTO_TEST_CASE(rigid_coupled_run_is_the_flow_only_run_bit_for_bit) {
   for (std::size_t r = 0; r < 40; ++r) BOOST_TEST(ha[r * na + cla] == hb[(r + 1) * nb + clb], "step " << r + 1);
 }
 
-BOOST_AUTO_TEST_CASE(work_of_the_air_equals_the_change_of_wing_energy) {
+// Both mesh-update modes (stage: the mesh moved in every Runge-Kutta stage; step: once per step).
+namespace {
+void work_of_the_air_equals_the_change_of_wing_energy_case(const std::string& mode) {
   const Chain& c = chain();
-  const std::string run = c.run_dir("energy");
+  const std::string run = c.run_dir("energy-" + mode);
   std::string err;
   // 0.3 first-bending cycles (~3000 steps): the air takes out a third of the kick's energy.
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + "--cycles 0.3 --kick-velocity 0.2 --snapshots-per-cycle 0 -o " + run, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + "--cycles 0.3 --kick-velocity 0.2 --snapshots-per-cycle 0 --mesh-update " + mode + " -o " + run,
+                           c.dir, &err) == 0, err);
   const std::string h = run + "/history.h5";
   const auto s = read_doubles(h, "series");
   const std::size_t nc = n_columns(h), ke = column(h, "kinetic_energy"), se = column(h, "strain_energy"),
@@ -55,4 +58,12 @@ BOOST_AUTO_TEST_CASE(work_of_the_air_equals_the_change_of_wing_energy) {
   // ends, the energy change what the five stages did; they differ by O(dt^2) per unit time
   // (measured ~1e-5 |W| here) plus the scheme's damping of the plate, 0.031 (omega dt)^4 per step.
   BOOST_TEST(worst <= 1e-3 * std::abs(work));
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(work_of_the_air_equals_the_change_of_wing_energy_stage_mode) {
+  work_of_the_air_equals_the_change_of_wing_energy_case("stage");
+}
+BOOST_AUTO_TEST_CASE(work_of_the_air_equals_the_change_of_wing_energy_step_mode) {
+  work_of_the_air_equals_the_change_of_wing_energy_case("step");
 }

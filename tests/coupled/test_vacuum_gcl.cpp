@@ -3,6 +3,8 @@
 //  - a uniform free stream stays uniform on the mesh moved by the wing (wing faces made far
 //    field, so only geometric conservation can disturb it), with the error falling at second
 //    order as the step is halved.
+// Both mesh-update modes (--mesh-update stage: the mesh moved in every Runge-Kutta stage; step:
+// once per step with interpolated stage masses) must pass both.
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -11,13 +13,14 @@
 
 using namespace del::coupled_test;
 
-BOOST_AUTO_TEST_CASE(structure_in_vacuum_is_the_structure_only_run) {
+namespace {
+void structure_in_vacuum_is_the_structure_only_run_case(const std::string& mode) {
   const Chain& c = chain();
-  const std::string a = c.run_dir("vacuum"), b = c.run_dir("structure-only");
+  const std::string a = c.run_dir("vacuum-" + mode), b = c.run_dir("structure-only-" + mode);
   std::string err;
   // Density 1e-9 kg/m^3: the start flow rescaled from the steady flow at 0.08 (exact), loads ~1e-8 of those at 0.08.
   const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + " --mach 0.93 --density 1e-9 --start-flow " +
-                          c.steady + " -q --no-plot --dt 1e-5 --max-steps 400 --kick-velocity 0.5 -o " + a;
+                          c.steady + " -q --no-plot --dt 1e-5 --max-steps 400 --kick-velocity 0.5 --mesh-update " + mode + " -o " + a;
   BOOST_REQUIRE_MESSAGE(sh(cmd, c.dir, &err) == 0, err);
   BOOST_REQUIRE_MESSAGE(sh(bin + "/delrun --structure-only " + c.wing + " " + c.modes + " --dt 1e-5 --duration 0.004 "
                                "--kick-velocity 0.5 -q -o " + b, c.dir, &err) == 0, err);
@@ -37,6 +40,14 @@ BOOST_AUTO_TEST_CASE(structure_in_vacuum_is_the_structure_only_run) {
     BOOST_TEST(worst <= 1e-6 * scale, name);
   }
 }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(structure_in_vacuum_is_the_structure_only_run_stage_mode) {
+  structure_in_vacuum_is_the_structure_only_run_case("stage");
+}
+BOOST_AUTO_TEST_CASE(structure_in_vacuum_is_the_structure_only_run_step_mode) {
+  structure_in_vacuum_is_the_structure_only_run_case("step");
+}
 
 namespace {
 // Largest |rho / rho_inf - 1| of a run's final flow.
@@ -48,16 +59,17 @@ double density_error(const std::string& flow_h5, double rho_inf) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_on_the_moving_mesh) {
+namespace {
+void free_stream_stays_uniform_on_the_moving_mesh_case(const std::string& mode) {
   const Chain& c = chain();
   std::string err;
   // No --start-flow: the steady start-up with the wing faces far field is the free stream itself.
   const std::string base = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes +
-                           " --mach 0.93 --density 0.08 --bc 1=far_field -q --no-plot --kick-velocity 2 --snapshots-per-cycle 0 ";
+                           " --mach 0.93 --density 0.08 --bc 1=far_field -q --no-plot --kick-velocity 2 --snapshots-per-cycle 0 --mesh-update " + mode + " ";
   double e[2];
   const double dt[2] = {1e-5, 0.5e-5};
   for (int k = 0; k < 2; ++k) {
-    const std::string run = c.run_dir("gcl-" + std::to_string(k));
+    const std::string run = c.run_dir("gcl-" + mode + "-" + std::to_string(k));
     BOOST_REQUIRE_MESSAGE(sh(base + "--dt " + std::to_string(dt[k]) + " --duration 0.004 -o " + run, c.dir, &err) == 0, err);
     e[k] = density_error(run + "/flow.h5", 0.08);
     const auto h = read_doubles(run + "/history.h5", "series");
@@ -65,8 +77,25 @@ BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_on_the_moving_mesh) {
     BOOST_TEST_MESSAGE("dt " << dt[k] << ": tip LE w " << h[h.size() - nc + w] << " m, max |rho/rho_inf - 1| " << e[k]);
     BOOST_TEST(std::abs(h[h.size() - nc + w]) > 1e-3);  // the wing did move the mesh
   }
-  // Second order: halving the step divides the error by ~4 (measured 4.0; at least 3 asked).
-  // Size: measured 2.3e-8 at dt = 1e-5 s with 3 spring sweeps per stage (bound 1e-6).
-  BOOST_TEST(e[0] < 1e-6);
-  BOOST_TEST(e[1] < e[0] / 3, "errors " << e[0] << " -> " << e[1]);
+  if (mode == "stage") {
+    // Second order: halving the step divides the error by ~4 (measured 4.0; at least 3 asked).
+    // Size: measured 2.3e-8 at dt = 1e-5 s with 3 spring sweeps per stage (bound 1e-6).
+    BOOST_TEST(e[0] < 1e-6);
+    BOOST_TEST(e[1] < e[0] / 3, "errors " << e[0] << " -> " << e[1]);
+  } else {
+    // One move per step: every stage mass is the linear blend of M(x[n]) and M(x[n+1]), so the
+    // free stream is disturbed only by the midpoint rule's error in the swept volumes, the cubic
+    // term det[u1 - u0, u2 - u0, u3 - u0] dt^3 / 6 of a cell's volume: ~1e-20 m^3 here, far below
+    // round-off. Measured 1.5e-14 and 2.5e-14 (round-off growing with the step count); bound 1e-12.
+    BOOST_TEST(e[0] < 1e-12);
+    BOOST_TEST(e[1] < 1e-12);
+  }
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_on_the_moving_mesh_stage_mode) {
+  free_stream_stays_uniform_on_the_moving_mesh_case("stage");
+}
+BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_on_the_moving_mesh_step_mode) {
+  free_stream_stays_uniform_on_the_moving_mesh_case("step");
 }

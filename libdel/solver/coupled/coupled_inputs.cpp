@@ -73,6 +73,8 @@ std::string fingerprint(const CoupledInputs& in, const CoupledRunOptions& o, con
      << "\nspring_sweeps " << o.spring_sweeps << "\nspring_tolerance " << o.spring_tolerance << "\nstate_every "
      << o.state_every << "\nsnapshots_per_cycle " << o.snapshots_per_cycle << "\n"
      << in.conditions.to_toml();
+  // Appended only for the per-step mode, so that stage-mode run folders of earlier versions resume.
+  if (o.mesh_update == MeshUpdate::step) os << "mesh_update step\n";
   return os.str();
 }
 

@@ -10,6 +10,15 @@
 
 namespace del::coupled {
 
+/// When the fluid mesh moves (`--mesh-update`).
+///   stage: every Runge-Kutta stage, as METHOD.md section 7 writes the DEL stage (five
+///          geometries and four spring moves per step);
+///   step:  once per step, to the end position the plate's quadratic path predicts, with every
+///          stage's residual on the midpoint mesh and the stage masses interpolated
+///          (FlowSolver::set_step_mesh): two geometries and one spring move per step. The plate,
+///          its loads and the air still exchange forces in every stage.
+enum class MeshUpdate { stage, step };
+
 struct CoupledRunOptions {
   std::string mesh, wing, modes, run_dir;  ///< inputs and run folder (the program fills them)
   std::string start_flow;  ///< flow.h5 of the steady rigid-wing flow to start from ("" : computed in <run>/steady/)
@@ -31,8 +40,9 @@ struct CoupledRunOptions {
   double max_wall = 0;              ///< s; > 0: stop (exit 4, checkpoint) before this wall time is used
 
   // Mesh motion (libdel/motion).
-  int spring_sweeps = 3;            ///< Gauss-Seidel sweeps per stage (with the predictor)
+  int spring_sweeps = 3;            ///< Gauss-Seidel sweeps per mesh move (with the predictor)
   double spring_tolerance = 0;      ///< > 0: sweep to this relative tolerance instead
+  MeshUpdate mesh_update = MeshUpdate::step;  ///< when the mesh moves (see MeshUpdate)
 
   // Steady start-up (when no --start-flow): local time steps to this drop, at most this many steps.
   double steady_drop = 1e-4;

@@ -143,7 +143,7 @@ CoupledRunSummary run_coupled(const CoupledRunOptions& o, const flowrun::FlowRun
        << lim.out_of_plane << " (out-of-plane) rad/s -> stable step " << plate_dt << " s";
     log.note(os.str());
   }
-  CoupledSystem sys(flow, parts, c.gamma);
+  CoupledSystem sys(flow, parts, c.gamma, o.mesh_update);
   if (c.dt > 0) DEL_REQUIRE(c.dt <= plate_dt, "--dt " << c.dt << " s exceeds the plate's stable step " << plate_dt << " s");
 
   // 4. Initial state: the checkpoint, or the steady flow with the kick.

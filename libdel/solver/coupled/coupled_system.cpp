@@ -7,8 +7,8 @@
 
 namespace del::coupled {
 
-CoupledSystem::CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma)
-    : flow_(flow), parts_(parts), gamma_(gamma) {
+CoupledSystem::CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma, MeshUpdate mesh_update)
+    : flow_(flow), parts_(parts), gamma_(gamma), mesh_update_(mesh_update) {
   const bool any = parts.plate || parts.dynamics || parts.wing || parts.motion;
   const bool all = parts.plate && parts.dynamics && parts.wing && parts.motion;
   DEL_CHECK(!any || all, "coupled system: give all of plate, dynamics, wing and motion, or none (rigid)");
@@ -81,14 +81,18 @@ double CoupledSystem::stable_time_step(double plate_dt) {
 // mesh velocity to O(dt^3) whatever error the spring sweeps left in x[n+1], so a uniform flow
 // stays uniform to second order (with the spring error in the stage velocities it fell to first
 // order, measured). Stage 5 takes x[n+1] with the motion's velocity there.
+void CoupledSystem::check_cells(const motion::VolumeReport& v, int stage, double t) {
+  volumes_ = v;
+  if (v.ok()) return;
+  std::ostringstream os;
+  os << "a fluid cell inverted at t = " << t << " s (step " << step_ + 1;
+  if (stage > 0) os << ", stage " << stage;
+  os << "): " << v.describe();
+  throw Error(Exit::compute, os.str());
+}
+
 void CoupledSystem::move_mesh(int k, double tk, double t0, double dt) {
-  auto check = [&](const motion::VolumeReport& v, double t) {
-    volumes_ = v;
-    if (v.ok()) return;
-    std::ostringstream os;
-    os << "a fluid cell inverted at t = " << t << " s (step " << step_ + 1 << ", stage " << k << "): " << v.describe();
-    throw Error(Exit::compute, os.str());
-  };
+  auto check = [&](const motion::VolumeReport& v, double t) { check_cells(v, k, t); };
   if (k == 5) {
     x_ = x_end_;
     u_ = u_end_;
@@ -141,6 +145,10 @@ void CoupledSystem::step(double dt) {
   start_.q = s_.q;
   start_.v = s_.v;
   start_.motion = parts_.motion->state();
+  if (mesh_update_ == MeshUpdate::step) {
+    step_moving_once(dt);
+    return;
+  }
   const auto& dyn = *parts_.dynamics;
   s0_ = s_;
   const double power0 = e_.air_power;
@@ -174,6 +182,69 @@ void CoupledSystem::step(double dt) {
     }
     evaluate_forces(s_);
   }
+  time_ = t0 + dt;
+  s_.time = time_;
+  ++step_;
+  e_.kinetic = dyn.kinetic_energy(s_.v);
+  e_.air_work += 0.5 * dt * (power0 + e_.air_power);
+}
+
+// The step with one mesh move (MeshUpdate::step; docs/coupled-method.md). The end mesh is placed
+// at the plate's predicted end q0 + dt qdot0 + dt^2/2 qddot0, known before the first stage (the
+// plate's own end, q0 + dt qdot(4), is known only after stage 4; the two differ by O(dt^3) and the
+// difference does not accumulate: every step aims again from the plate's actual state). The
+// midpoint mesh with the velocity (x_end - x[n]) / dt carries every stage's residual, so the cell
+// volumes change by dt times the flux of the mesh velocity to O(dt^3), as in the stage mode.
+void CoupledSystem::step_moving_once(double dt) {
+  const auto& dyn = *parts_.dynamics;
+  const double t0 = time_;
+  s0_ = s_;
+  const double power0 = e_.air_power;
+  {
+    CpuScope t(timings_.structure);
+    a0_ = dyn.accelerate(force_);
+  }
+  const Points3& x0 = start_.x;
+  {
+    CpuScope t(timings_.coupling);
+    q_mesh_ = s0_.q + dt * s0_.v + (0.5 * dt * dt) * a0_;
+    parts_.wing->place_surface(q_mesh_, x_);
+  }
+  {
+    CpuScope t(timings_.motion);
+    parts_.motion->begin_step(t0, x0);
+    check_cells(parts_.motion->move_stage(t0 + dt, x_).volumes, 0, t0 + dt);
+    x_end_ = x_;
+    u_end_ = parts_.motion->velocity();
+    u_ = (x_end_ - x0) / dt;
+    x_ = x0 + 0.5 * (x_end_ - x0);
+    check_cells(parts_.motion->volume_check().check(x_), 0, t0 + 0.5 * dt);
+  }
+  {
+    CpuScope t(timings_.flow);
+    flow_.begin_step(w_);
+    flow_.set_step_mesh(x_, u_, x_end_);
+  }
+  for (int k = 1; k <= 5; ++k) {
+    {
+      CpuScope t(timings_.flow);
+      flow_.stage_residual(k, w_);
+    }
+    {
+      CpuScope t(timings_.structure);
+      dyn.stage(k - 1, s0_, force_, dt, s_);
+    }
+    {
+      CpuScope t(timings_.flow);
+      flow_.stage_update(k, w_, dt);
+    }
+    evaluate_forces(s_);
+  }
+  {
+    CpuScope t(timings_.flow);
+    flow_.end_step_mesh(x_end_, u_end_);
+  }
+  x_ = x_end_;
   time_ = t0 + dt;
   s_.time = time_;
   ++step_;

@@ -24,6 +24,7 @@
 #include "libdel/fluid/flow_solver.hpp"
 #include "libdel/motion/interior_motion.hpp"
 #include "libdel/parallel/comm.hpp"
+#include "libdel/solver/coupled/coupled_options.hpp"
 #include "libdel/solver/coupled/wing_interface.hpp"
 #include "libdel/structure/corotational/dynamics.hpp"
 
@@ -59,7 +60,7 @@ class CoupledSystem {
   };
 
   /// `flow` has its mesh set to x_ref (fixed) on entry. In rigid mode `parts` is all null.
-  CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma);
+  CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma, MeshUpdate mesh_update = MeshUpdate::stage);
 
   [[nodiscard]] bool rigid() const { return parts_.dynamics == nullptr; }
 
@@ -92,10 +93,15 @@ class CoupledSystem {
   void move_mesh(int k, double tk, double t0, double dt);
   /// Aerodynamic load and net force of the current (q, w); sets e_.strain and e_.air_power.
   void evaluate_forces(const corotational::PlateState& s);
+  /// The coupled step with the mesh moved once (MeshUpdate::step).
+  void step_moving_once(double dt);
+  /// Throws the exit-1 error of an inverted cell (v not ok); records v as the last check.
+  void check_cells(const motion::VolumeReport& v, int stage, double t);
 
   fluid::FlowSolver& flow_;
   Parts parts_;
   double gamma_;
+  MeshUpdate mesh_update_;
   double time_ = 0;
   long step_ = 0;
   fluid::State w_;
