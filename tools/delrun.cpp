@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per mesh move")->capture_default_str()->group(cg);
   app.add_option("--mesh-update", mesh_update, "Mesh motion: 'stage' (every Runge-Kutta stage, METHOD.md 7) or 'step' (once per step: "
                  "midpoint mesh for every stage, interpolated masses; two geometries and one spring move per step instead of five "
-                 "and four; docs/coupled-method.md)")->capture_default_str()->group(cg);
+                 "and four; docs/coupled-run.md)")->capture_default_str()->group(cg);
   app.add_option("--spring-tolerance", co.spring_tolerance, "Mesh motion: sweep to this relative tolerance instead (0: off)")->capture_default_str()->group(cg);
   app.add_option("--steady-drop", co.steady_drop, "Start-up: residual drop of the steady flow")->capture_default_str()->group(cg);
   app.add_option("--steady-max-steps", co.steady_max_steps, "Start-up: step limit of the steady flow")->capture_default_str()->group(cg);

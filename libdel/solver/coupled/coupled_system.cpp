@@ -71,7 +71,7 @@ double CoupledSystem::stable_time_step(double plate_dt) {
   return rigid() ? dt : std::min(dt, plate_dt);
 }
 
-// The mesh of every stage (why it is not simply the stage states: docs/coupled-method.md).
+// The mesh of every stage (why it is not simply the stage states: docs/coupled-run.md).
 // Stages 1-3 lie on the plate's quadratic path q0 + tau qdot0 + tau^2/2 qddot0 (tau = alpha_k dt),
 // a smooth curve in time that the stage states match to O(dt^2). Stage 4, which sets the mesh of
 // the last residual and so decides W[n+1] = M(x[n+1])^-1 (M(x[n]) W[n] - dt R(4)), moves the mesh
@@ -189,7 +189,7 @@ void CoupledSystem::step(double dt) {
   e_.air_work += 0.5 * dt * (power0 + e_.air_power);
 }
 
-// The step with one mesh move (MeshUpdate::step; docs/coupled-method.md). The end mesh is placed
+// The step with one mesh move (MeshUpdate::step; docs/coupled-run.md). The end mesh is placed
 // at the plate's predicted end q0 + dt qdot0 + dt^2/2 qddot0, known before the first stage (the
 // plate's own end, q0 + dt qdot(4), is known only after stage 4; the two differ by O(dt^3) and the
 // difference does not accumulate: every step aims again from the plate's actual state). The
