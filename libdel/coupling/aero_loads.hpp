@@ -15,6 +15,15 @@
 
 namespace del::coupling {
 
+/// The net pressure p_lower - p_upper at the 13 points of every plate triangle (row 13 t + k),
+/// interpolated linearly in the host surface triangles: what the coupled run hands to the
+/// structure's follower load (corotational::FollowerPressure) every stage. The one copy of the
+/// interpolation; aero_nodal_forces uses it too. `dp` is resized to 13 n_plate_tris.
+void pressure_jumps(const QuadratureHosts& q, const Tris& surface_tris, const std::vector<double>& surface_pressure,
+                    Eigen::VectorXd& dp);
+
+/// The nodal forces of those jumps on a plate given by node positions (the load checks of
+/// tests/coupling; the run's load takes the plate state through FollowerPressure instead).
 /// `surface_pressure`: one value per surface node (Pa); `surface_tris`: /surface/tris;
 /// `plate_x`: current plate node positions; `forces`: n_plate x 3, overwritten (N).
 void aero_nodal_forces(const QuadratureHosts& q, const TriangleRule& rule, const Tris& surface_tris,

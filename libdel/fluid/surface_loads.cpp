@@ -5,7 +5,7 @@
 
 namespace del::fluid {
 
-PressureLoad pressure_load(const EdgeTopology& topo, const EdgeGeometry& geom, const Points3& x,
+PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x,
                            const State& w, double gamma, BoundaryKind kind, double p_ref,
                            const Eigen::Vector3d& moment_ref) {
   PressureLoad load;
@@ -19,7 +19,11 @@ PressureLoad pressure_load(const EdgeTopology& topo, const EdgeGeometry& geom, c
         p += (pressure(&w(0, face(f, j)), gamma) - p_ref) / 3.0;
         c += x.row(face(f, j)).transpose() / 3.0;
       }
-      const Eigen::Vector3d s = geom.group[g].area_normal.row(f).transpose();
+      // The face's area vector from x itself (as EdgeGeometry::update forms it), not from `geom`:
+      // the per-step moving mesh leaves the geometry at the step's midpoint while x is its end.
+      const Eigen::Vector3d p0 = x.row(face(f, 0)).transpose();
+      const Eigen::Vector3d s = 0.5 * (Eigen::Vector3d(x.row(face(f, 1)).transpose()) - p0)
+                                          .cross(Eigen::Vector3d(x.row(face(f, 2)).transpose()) - p0);
       const Eigen::Vector3d df = p * s;
       load.force += df;
       load.moment += (c - moment_ref).cross(df);

@@ -207,6 +207,7 @@ CoupledRunSummary run_coupled(const CoupledRunOptions& o, const flowrun::FlowRun
   const double x_le = pm.nodes(in.tip_le, 0), x_te = pm.nodes(in.tip_te, 0);
   Amplitude amplitude(period);
   double dt_last = 0;
+  double cl_last = 0;  // of the last recorded row, for the progress line
   auto record = [&]() {
     const auto& st = sys.plate_state();
     Eigen::Vector3d dle = Eigen::Vector3d::Zero(), dte = Eigen::Vector3d::Zero();
@@ -217,6 +218,7 @@ CoupledRunSummary run_coupled(const CoupledRunOptions& o, const flowrun::FlowRun
     const double plunge = 0.5 * (dle(2) + dte(2));
     const double pitch = std::atan2(dle(2) - dte(2), (x_te + dte(0)) - (x_le + dle(0)));  // nose up positive
     const auto k = flowrun::wing_coefficients(flow, sys.flow_state(), c, in.reference);
+    cl_last = k.cl;
     const auto& e = sys.energies();
     const auto& v = sys.volumes();
     const double row[] = {sys.time(), static_cast<double>(sys.step_count()), dt_last, dle(0), dle(1), dle(2), dte(0), dte(1),
@@ -327,7 +329,7 @@ CoupledRunSummary run_coupled(const CoupledRunOptions& o, const flowrun::FlowRun
       os.precision(4);
       os << "step " << sys.step_count() << "  t " << sys.time() << " s (" << sys.time() / period << " of " << end_time / period
          << " cycles)  dt " << dt << "  tip plunge " << status.tip_plunge / in.root_chord << " c  CL "
-         << flowrun::wing_coefficients(flow, sys.flow_state(), c, in.reference).cl << "  min V/V0 " << sys.volumes().min_ratio
+         << cl_last << "  min V/V0 " << sys.volumes().min_ratio
          << "  " << rate * 1e3 << " ms/step";
       log.note(os.str());
     }

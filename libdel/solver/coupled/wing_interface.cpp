@@ -1,6 +1,7 @@
 #include "libdel/solver/coupled/wing_interface.hpp"
 
 #include "libdel/core/error.hpp"
+#include "libdel/coupling/aero_loads.hpp"
 #include "libdel/coupling/surface_motion.hpp"
 #include "libdel/structure/corotational/director.hpp"
 
@@ -37,10 +38,7 @@ void WingInterface::place_surface(const Eigen::VectorXd& q, Points3& x) {
   for (Index i = 0; i < plate_.n_nodes(); ++i) {
     const auto j = 5 * i;
     plate_x_.row(i) = plate_.nodes.row(i) + q.segment<3>(j).transpose();
-    Eigen::Vector3d d;
-    Eigen::Matrix<double, 3, 2> jac;
-    corotational::director(q(j + 3), q(j + 4), d, jac);
-    directors_.row(i) = d.transpose();
+    directors_.row(i) = corotational::director_value(q(j + 3), q(j + 4)).transpose();
   }
   coupling::surface_positions(data_.node_hosts, plate_.tris, plate_x_, directors_, surface_x_);
   x.topRows(n_surface()) = surface_x_;
@@ -53,17 +51,7 @@ void WingInterface::aero_load(const Eigen::VectorXd& q, const fluid::State& w, d
     const double ke = 0.5 * (w(1, i) * w(1, i) + w(2, i) * w(2, i) + w(3, i) * w(3, i)) / rho;
     p_[static_cast<std::size_t>(i)] = (gamma - 1.0) * (w(4, i) - ke);
   }
-  const auto& qh = data_.quadrature;
-  const auto& st = data_.surface.tris;
-  auto at = [&](Index tri, const Rows<3>& c, Index r) {
-    double v = 0;
-    for (int i = 0; i < 3; ++i) v += c(r, i) * p_[static_cast<std::size_t>(st(tri, i))];
-    return v;
-  };
-  for (Index r = 0; r < dp_.size(); ++r) {
-    const auto ur = static_cast<std::size_t>(r);
-    dp_(r) = at(qh.lower_tri[ur], qh.lower_coords, r) - at(qh.upper_tri[ur], qh.upper_coords, r);
-  }
+  coupling::pressure_jumps(data_.quadrature, data_.surface.tris, p_, dp_);
   follower_.nodal_forces(q, dp_, f);
 }
 

@@ -59,26 +59,42 @@ void atan_ratio(const T& t2, T& h, T& k) {
   }
 }
 
-/// Director d(beta) and its Jacobian dd/dbeta (3 x 2), for scalar type T (double or autodiff).
+/// c1 = sin(phi)/phi, c2 = (phi cos phi - sin phi)/phi^3 = c1'(phi)/phi and cz = cos phi of the
+/// rotation angle phi = |beta|, with their series below phi^2 = 1e-6.
 template <class T>
-void director(const T& bx, const T& by, Eigen::Matrix<T, 3, 1>& d, Eigen::Matrix<T, 3, 2>& jac) {
+struct DirectorCoefficients {
+  T c1, c2, cz;
+};
+
+template <class T>
+DirectorCoefficients<T> director_coefficients(const T& bx, const T& by) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   const T phi2 = bx * bx + by * by;
-  T c1, c2, cz;  // c1 = sin(phi)/phi, c2 = (phi cos phi - sin phi)/phi^3 = c1'(phi)/phi, cz = cos phi
   if (phi2 < 1e-6) {
     // series to phi^8: c1 = 1 - p/6 + p^2/120 - p^3/5040 + p^4/362880, p = phi^2
-    c1 = 1.0 - phi2 / 6.0 + phi2 * phi2 / 120.0 - phi2 * phi2 * phi2 / 5040.0;
-    c2 = -1.0 / 3.0 + phi2 / 30.0 - phi2 * phi2 / 840.0 + phi2 * phi2 * phi2 / 45360.0;
-    cz = 1.0 - phi2 / 2.0 + phi2 * phi2 / 24.0 - phi2 * phi2 * phi2 / 720.0;
-  } else {
-    const T phi = sqrt(phi2);
-    const T s = sin(phi);
-    cz = cos(phi);
-    c1 = s / phi;
-    c2 = (phi * cz - s) / (phi2 * phi);
+    return {1.0 - phi2 / 6.0 + phi2 * phi2 / 120.0 - phi2 * phi2 * phi2 / 5040.0,
+            -1.0 / 3.0 + phi2 / 30.0 - phi2 * phi2 / 840.0 + phi2 * phi2 * phi2 / 45360.0,
+            1.0 - phi2 / 2.0 + phi2 * phi2 / 24.0 - phi2 * phi2 * phi2 / 720.0};
   }
+  const T phi = sqrt(phi2);
+  const T s = sin(phi);
+  const T cz = cos(phi);
+  return {s / phi, (phi * cz - s) / (phi2 * phi), cz};
+}
+
+/// Director d(beta) alone (the surface placement of the coupled run needs no Jacobian).
+template <class T>
+Eigen::Matrix<T, 3, 1> director_value(const T& bx, const T& by) {
+  const auto c = director_coefficients(bx, by);
+  return {c.c1 * bx, c.c1 * by, c.cz};
+}
+
+/// Director d(beta) and its Jacobian dd/dbeta (3 x 2), for scalar type T (double or autodiff).
+template <class T>
+void director(const T& bx, const T& by, Eigen::Matrix<T, 3, 1>& d, Eigen::Matrix<T, 3, 2>& jac) {
+  const auto [c1, c2, cz] = director_coefficients(bx, by);
   d << c1 * bx, c1 * by, cz;
   jac(0, 0) = c1 + c2 * bx * bx;
   jac(0, 1) = c2 * bx * by;
