@@ -1,21 +1,23 @@
 #pragma once
-// Quality improvement of a tetrahedral mesh without touching its boundary: smart Laplacian
-// smoothing of interior nodes (a move is kept only if the worst incident cell gets better and
-// every incident cell stays positive, exactly) and local reconnection by 2-3 face swaps and 3-2
-// edge swaps (Joe, "Construction of three-dimensional improved-quality triangulations using
-// local transformations", SIAM J. Sci. Comput. 16, 1995; Freitag & Ollivier-Gooch, "Tetrahedral
-// mesh improvement using swapping and smoothing", IJNME 40, 1997). Boundary nodes never move and
-// boundary faces are never swapped, so the input surface triangulation survives exactly.
+// Quality improvement of a tetrahedral mesh without touching its boundary. Each pass: local
+// reconnection of the cells under a target mean ratio (edge removal, which includes the 3-2
+// and 4-4 swaps, then the 2-3 face swap; swaps.hpp), then optimization-based smoothing of every
+// interior node (smooth.hpp). Swapping and smoothing alternate because each opens moves for the
+// other (Freitag & Ollivier-Gooch, "Tetrahedral mesh improvement using swapping and smoothing",
+// IJNME 40, 1997; Klingner & Shewchuk, "Agressive tetrahedral mesh improvement", IMR 2007).
+// Boundary nodes never move and boundary faces are never swapped, so the input surface
+// triangulation survives exactly.
 #include "libdel/mesh/advfront/front.hpp"
 
 namespace del::advfront {
 
 struct ImproveStats {
-  long swaps23 = 0, swaps32 = 0, moves = 0;
+  long swaps23 = 0, edge_removals = 0, moves = 0;
   double worst_before = 0, worst_after = 0;  ///< smallest mean ratio
 };
 
-/// `passes` rounds of (swap, smooth); nodes below mesh.n_boundary_nodes are fixed.
+/// `passes` rounds of (swap, smooth) and a last swap round; nodes below
+/// mesh.n_boundary_nodes are fixed.
 void improve(TetMesh& mesh, int passes, ImproveStats* stats = nullptr);
 
 }  // namespace del::advfront

@@ -64,7 +64,7 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
   res.seconds_improve = t_imp.seconds();
   {
     std::ostringstream os;
-    os << "improvement: " << res.improve.swaps23 << " 2-3 and " << res.improve.swaps32 << " 3-2 swaps, "
+    os << "improvement: " << res.improve.edge_removals << " edge removals and " << res.improve.swaps23 << " 2-3 swaps, "
        << res.improve.moves << " node moves; worst mean ratio " << res.improve.worst_before << " -> "
        << res.improve.worst_after << " in " << res.seconds_improve << " s";
     log.note(os.str());

@@ -1,0 +1,102 @@
+#include "libdel/mesh/advfront/smooth.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "libdel/mesh/advfront/predicates.hpp"
+
+namespace del::advfront {
+namespace {
+
+// The cells around the moving node p as fixed triangles (a, b, c) with (a, b, c, p) positive.
+struct Star {
+  std::vector<std::array<Vec3, 3>> tri;
+  std::vector<Vec3> n;  // (b - a) x (c - a): 6 grad V
+};
+
+struct Eval {
+  double f = 0;      // sum of 1/q
+  double qmin = 1;   // smallest mean ratio
+  Vec3 grad = Vec3::Zero();
+};
+
+// Even permutations that bring vertex i of a cell to the last place (orientation kept).
+constexpr int kToLast[4][4] = {{1, 3, 2, 0}, {0, 2, 3, 1}, {1, 0, 3, 2}, {0, 1, 2, 3}};
+
+Eval evaluate(const Star& s, const Vec3& p, bool with_grad) {
+  Eval e;
+  for (std::size_t t = 0; t < s.tri.size(); ++t) {
+    const auto& [a, b, c] = s.tri[t];
+    const double v = s.n[t].dot(p - a) / 6.0;
+    if (v <= 0) {
+      e.f = std::numeric_limits<double>::infinity();
+      e.qmin = -1;
+      return e;
+    }
+    const double S = (b - a).squaredNorm() + (c - a).squaredNorm() + (c - b).squaredNorm() + (p - a).squaredNorm() +
+                     (p - b).squaredNorm() + (p - c).squaredNorm();
+    const double w = std::cbrt(3.0 * v);
+    const double inv = S / (12.0 * w * w);
+    e.f += inv;
+    e.qmin = std::min(e.qmin, 1.0 / inv);
+    if (with_grad) e.grad += inv * (2.0 * (3.0 * p - a - b - c) / S - (2.0 / 3.0) * (s.n[t] / 6.0) / v);
+  }
+  return e;
+}
+
+}  // namespace
+
+bool smooth_node(CellSet& m, int k, int iterations) {
+  const auto& around = m.node_cells[k];
+  if (around.empty() || k < m.n_fixed) return false;
+  Star s;
+  double l2 = 0;
+  for (int t : around) {
+    const Cell& c = m.cells[t];
+    int i = 0;
+    while (c[i] != k) ++i;
+    const Cell r{c[kToLast[i][0]], c[kToLast[i][1]], c[kToLast[i][2]], c[kToLast[i][3]]};
+    const Vec3 &a = m.x[r[0]], &b = m.x[r[1]], &cc = m.x[r[2]];
+    s.tri.push_back({a, b, cc});
+    s.n.push_back((b - a).cross(cc - a));
+    l2 += (a - m.x[k]).squaredNorm() + (b - m.x[k]).squaredNorm() + (cc - m.x[k]).squaredNorm();
+  }
+  const double L = std::sqrt(l2 / (3.0 * around.size()));
+  const Vec3 start = m.x[k];
+  Vec3 p = start;
+  Eval cur = evaluate(s, p, true);
+  if (!std::isfinite(cur.f)) return false;
+  bool moved = false;
+  for (int it = 0; it < iterations; ++it) {
+    const double g = cur.grad.norm();
+    if (!(g > 1e-12 * cur.f / L)) break;
+    const Vec3 dir = -cur.grad / g;
+    // First step: the one a quadratic model along dir would take, capped at a fifth of the
+    // local edge (a larger jump leaves the convex region of the objective).
+    double step = std::min(0.2 * L, cur.f / g);
+    bool ok = false;
+    for (int back = 0; back < 8 && !ok; ++back, step *= 0.5) {
+      const Vec3 trial = p + step * dir;
+      const Eval e = evaluate(s, trial, true);
+      if (!(e.f < cur.f - 1e-12 * cur.f) || e.qmin < cur.qmin) continue;
+      // Exact check of the cells that matter (the floating volume test above can be fooled by
+      // rounding on nearly flat cells).
+      m.x[k] = trial;
+      bool positive = true;
+      for (int t : around) positive = positive && m.orientation(m.cells[t]) > 0;
+      m.x[k] = p;
+      if (!positive) continue;
+      p = trial;
+      cur = e;
+      ok = true;
+    }
+    if (!ok) break;
+    moved = true;
+  }
+  if (!moved) return false;
+  m.x[k] = p;
+  for (int t : around) m.q[t] = m.quality(m.cells[t]);
+  return true;
+}
+
+}  // namespace del::advfront

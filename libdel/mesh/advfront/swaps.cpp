@@ -1,0 +1,151 @@
+#include "libdel/mesh/advfront/swaps.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "libdel/mesh/advfront/predicates.hpp"
+
+namespace del::advfront {
+namespace {
+
+// The ring of edge (a, b): the far vertices p_0 .. p_{m-1} of the cells around it, ordered so
+// that every cell (a, b, p_i, p_{i+1}) is positive (counter-clockwise seen from b). Empty when
+// the ring does not close (an edge on the boundary) or is longer than kMaxEdgeRing.
+std::vector<int> edge_ring(const CellSet& m, int a, int b, const std::vector<int>& around) {
+  const int n = static_cast<int>(around.size());
+  if (n < 3 || n > kMaxEdgeRing) return {};
+  // Each cell gives an ordered pair (p, q) with (a, b, p, q) positive.
+  std::vector<std::array<int, 2>> pairs;
+  for (int t : around) {
+    int o[2], k = 0;
+    for (int v : m.cells[t])
+      if (v != a && v != b) o[k++] = v;
+    if (orient3d(m.x[a], m.x[b], m.x[o[0]], m.x[o[1]]) < 0) std::swap(o[0], o[1]);
+    pairs.push_back({o[0], o[1]});
+  }
+  std::vector<int> ring{pairs[0][0], pairs[0][1]};
+  std::vector<char> used(n, 0);
+  used[0] = 1;
+  for (int step = 1; step < n; ++step) {
+    int next = -1;
+    for (int i = 0; i < n && next < 0; ++i)
+      if (!used[i] && pairs[i][0] == ring.back()) next = i;
+    if (next < 0) return {};
+    used[next] = 1;
+    ring.push_back(pairs[next][1]);
+  }
+  if (ring.back() != ring.front()) return {};
+  ring.pop_back();
+  return ring;
+}
+
+}  // namespace
+
+bool remove_an_edge(CellSet& m, int t) {
+  static const int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  for (const auto& e : kEdges) {
+    if (!m.alive[t]) return false;
+    const int a = m.cells[t][e[0]], b = m.cells[t][e[1]];
+    const std::vector<int> around = m.sharing({a, b});
+    const std::vector<int> ring = edge_ring(m, a, b, around);
+    const int n = static_cast<int>(ring.size());
+    if (n == 0) continue;
+    double before = 1;
+    for (int c : around) before = std::min(before, m.q[c]);
+    // Triangle (p_i, p_j, p_k), i < j < k, is counter-clockwise seen from b: cells
+    // (p_i, p_j, p_k, b) and (p_i, p_k, p_j, a) are positive when valid.
+    constexpr double kBad = -std::numeric_limits<double>::infinity();
+    auto tri_quality = [&](int i, int j, int k) {
+      const Cell cb{ring[i], ring[j], ring[k], b}, ca{ring[i], ring[k], ring[j], a};
+      const double qb = m.quality(cb), qa = m.quality(ca);
+      // Only a candidate that could win pays for the exact orientation tests.
+      if (std::min(qa, qb) <= before) return kBad;
+      if (m.orientation(cb) <= 0 || m.orientation(ca) <= 0) return kBad;
+      return std::min(qa, qb);
+    };
+    // best[i][j]: best smallest quality over triangulations of the sub-polygon p_i .. p_j.
+    double best[kMaxEdgeRing][kMaxEdgeRing];
+    int split[kMaxEdgeRing][kMaxEdgeRing];
+    for (int i = 0; i + 1 < n; ++i) best[i][i + 1] = std::numeric_limits<double>::infinity();
+    for (int len = 2; len < n; ++len)
+      for (int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        best[i][j] = kBad;
+        split[i][j] = -1;
+        for (int k = i + 1; k < j; ++k) {
+          const double lo = std::min(best[i][k], best[k][j]);
+          if (lo <= best[i][j]) continue;
+          const double q = std::min(lo, tri_quality(i, k, j));
+          if (q > best[i][j]) {
+            best[i][j] = q;
+            split[i][j] = k;
+          }
+        }
+      }
+    if (!(best[0][n - 1] > before + 1e-9)) continue;
+    std::vector<Cell> fresh;
+    std::vector<std::array<int, 2>> stack{{0, n - 1}};
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2) continue;
+      const int k = split[i][j];
+      fresh.push_back({ring[i], ring[k], ring[j], b});
+      fresh.push_back({ring[i], ring[j], ring[k], a});
+      stack.push_back({i, k});
+      stack.push_back({k, j});
+    }
+    m.replace(around, fresh);
+    return true;
+  }
+  return false;
+}
+
+namespace {
+
+// Does segment (u, w) pass through the interior of triangle (p, q, r)? u and w strictly on
+// opposite sides of its plane and the three orientations of (u, w) with its edges of one
+// nonzero sign.
+bool pierces(const CellSet& m, int u, int w, int p, int q, int r) {
+  const auto& x = m.x;
+  const int su = orient3d(x[p], x[q], x[r], x[u]), sw = orient3d(x[p], x[q], x[r], x[w]);
+  if (su == 0 || su != -sw) return false;
+  const int s1 = orient3d(x[u], x[w], x[p], x[q]);
+  const int s2 = orient3d(x[u], x[w], x[q], x[r]);
+  const int s3 = orient3d(x[u], x[w], x[r], x[p]);
+  return s1 != 0 && s1 == s2 && s2 == s3;
+}
+
+Cell positive(const CellSet& m, Cell c) {
+  if (m.orientation(c) < 0) std::swap(c[0], c[1]);
+  return c;
+}
+
+}  // namespace
+
+bool swap_a_face(CellSet& m, int t) {
+  for (int f = 0; f < 4; ++f) {
+    const Cell& T = m.cells[t];
+    const int d = T[f];
+    const int a = T[(f + 1) % 4], b = T[(f + 2) % 4], c = T[(f + 3) % 4];
+    const auto across = m.sharing({a, b, c});
+    if (across.size() != 2) continue;  // a boundary face
+    const int u = across[0] == t ? across[1] : across[0];
+    int e = -1;
+    for (int k : m.cells[u])
+      if (k != a && k != b && k != c) e = k;
+    const double before = std::min(m.q[t], m.q[u]);
+    const Cell guess[3] = {{a, b, d, e}, {b, c, d, e}, {c, a, d, e}};
+    double after = 1;
+    for (const Cell& g : guess) after = std::min(after, std::abs(m.quality(g)));
+    if (!(after > before + 1e-9)) continue;
+    // d and e on opposite sides of abc with segment de through it: the three cells around de,
+    // oriented, are then positive and fill the pair.
+    if (!pierces(m, d, e, a, b, c)) continue;
+    m.replace({t, u}, {positive(m, guess[0]), positive(m, guess[1]), positive(m, guess[2])});
+    return true;
+  }
+  return false;
+}
+
+}  // namespace del::advfront
