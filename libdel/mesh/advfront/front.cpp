@@ -38,6 +38,11 @@ constexpr int kMaxSiteAttempts = 6;
 // Rounds of growing a pocket (view point, then the tets behind the faces that see it badly)
 // before giving up with exit 1.
 constexpr int kMaxPocketRounds = 30;
+// Times a pocket that would not become star-shaped is handed back to the front (with more
+// recoveries and another perturbation) before the mesher gives up.
+constexpr int kMaxRefronts = 6;
+// Recoveries granted for each such hand-back.
+constexpr int kRefrontRecoveries = 20;
 // The last level used to accept mean ratio 1e-4 (the recovery needed it); with the pocket fill
 // behind it, a face that cannot get a tet of 0.04 is parked instead.
 constexpr double kLevelQuality[kLevels] = {0.30, 0.15, 0.04, 0.02};
@@ -116,6 +121,38 @@ class Mesher {
 
   TetMesh run(FrontStats* stats) {
     Timer timer;
+    max_recoveries_ = opt_.max_recoveries;
+    // A pocket that cannot be made star-shaped goes back to the front (fill_pockets); the
+    // front and the fill then run again, a bounded number of times.
+    for (int round = 0;; ++round) {
+      advance();
+      if (fill_pockets(round + 1 < kMaxRefronts)) break;
+    }
+    TetMesh out;
+    std::vector<int> map(x_.size(), -1);
+    for (int i = 0; i < static_cast<int>(x_.size()); ++i)
+      if (alive_node_[i]) {
+        map[i] = static_cast<int>(out.nodes.size());
+        out.nodes.push_back(x_[i]);
+      }
+    for (int t = 0; t < static_cast<int>(tets_.size()); ++t)
+      if (alive_tet_[t]) out.tets.push_back({map[tets_[t][0]], map[tets_[t][1]], map[tets_[t][2]], map[tets_[t][3]]});
+    out.n_boundary_nodes = n_fixed_;
+    if (stats) {
+      stats->recoveries = recoveries_;
+      stats->tets_removed = tets_removed_;
+      stats->face_attempts = attempts_;
+      stats->pockets_filled = pockets_filled_;
+      stats->pocket_tets = pocket_tets_;
+      stats->refronts = refronts_;
+      stats->seconds = timer.seconds();
+    }
+    return out;
+  }
+
+ private:
+  // The advancing front proper: faces from the queue, smallest first, until it is empty.
+  void advance() {
     while (!queue_.empty()) {
       const QueueEntry e = queue_.top();
       queue_.pop();
@@ -138,29 +175,8 @@ class Mesher {
         recover(e.id);  // or parks the face for fill_pockets
       }
     }
-    fill_pockets();
-    TetMesh out;
-    std::vector<int> map(x_.size(), -1);
-    for (int i = 0; i < static_cast<int>(x_.size()); ++i)
-      if (alive_node_[i]) {
-        map[i] = static_cast<int>(out.nodes.size());
-        out.nodes.push_back(x_[i]);
-      }
-    for (int t = 0; t < static_cast<int>(tets_.size()); ++t)
-      if (alive_tet_[t]) out.tets.push_back({map[tets_[t][0]], map[tets_[t][1]], map[tets_[t][2]], map[tets_[t][3]]});
-    out.n_boundary_nodes = n_fixed_;
-    if (stats) {
-      stats->recoveries = recoveries_;
-      stats->tets_removed = tets_removed_;
-      stats->face_attempts = attempts_;
-      stats->pockets_filled = pockets_filled_;
-      stats->pocket_tets = pocket_tets_;
-      stats->seconds = timer.seconds();
-    }
-    return out;
   }
 
- private:
   static Box3 make_box(const Surface& s) {
     Box3 b{s.nodes.colwise().minCoeff().transpose(), s.nodes.colwise().maxCoeff().transpose()};
     const Vec3 pad = 0.01 * (b.hi - b.lo) + Vec3::Constant(1e-9);
@@ -367,7 +383,7 @@ class Mesher {
     const double height = std::sqrt(std::max(h * h - r2, 0.15 * h * h));
 
     Vec3 ideal = m + height * n;
-    if (perturb) ideal += 0.06 * std::min(perturb, 6) * h * jitter_direction(v, perturb);
+    if (perturb) ideal += 0.06 * std::min(perturb, 6) * h * jitter_direction(v, perturb + 7 * refronts_);
     const double R = kLevelRadius[level] * h;
     const double qmin = kLevelQuality[level];
 
@@ -455,7 +471,7 @@ class Mesher {
     // (the site's reach is set below, once the removal radius is known)
     // Too many attempts here (or in all): the face stays on the front, out of the queue; the
     // pocket around it is filled at the end, when the rest of the front has closed around it.
-    if (count > kMaxSiteAttempts || recoveries_ >= opt_.max_recoveries) return;
+    if (count > kMaxSiteAttempts || recoveries_ >= max_recoveries_) return;
     ++recoveries_;
     std::vector<int> removed;
     double R = 0;
@@ -501,9 +517,10 @@ class Mesher {
   // tetrahedron behind every pocket face that does not see p strictly is removed (the pocket
   // grows just where it must), until p sees the whole pocket, which is then filled by the cones
   // (face, p). A pocket face that does not see p and is an input triangle cannot be removed: a
-  // new p is chosen from the grown pocket. Gives up (exit 1, with the place) after
-  // kMaxPocketGrowth such restarts or a removal budget.
-  void fill_pockets() {
+  // new p is chosen from the grown pocket. After kMaxPocketRounds such rounds the pocket goes
+  // back to the front (refront; returns false); when that is no longer allowed, gives up
+  // (exit 1, with the place).
+  bool fill_pockets(bool may_refront) {
     long removals = 0;
     const long max_removals = 200 + 20 * static_cast<long>(n_fixed_);
     for (;;) {
@@ -582,6 +599,10 @@ class Mesher {
         if (keep < 0) break;
         pocket = pocket_of(keep);
       }
+      if (!done && may_refront) {
+        refront(pocket);
+        return false;
+      }
       if (!done) {
         int nb = 0, seen = 0;
         const Vec3 p = view_point(x_, tris);
@@ -597,6 +618,38 @@ class Mesher {
       }
     }
     while (!queue_.empty()) queue_.pop();  // the fill does not use the queue
+    return true;
+  }
+
+  // A pocket the star fill could not handle (typically long, or folded around a front piece)
+  // goes back to the front: the faces it has grown to are queued at the first level, with
+  // another perturbation of the ideal points there and a fresh allowance of recoveries (the
+  // sites in it may recover again). The rest of the parked faces wait for the next fill.
+  void refront(const std::vector<int>& pocket) {
+    ++refronts_;
+    while (!queue_.empty()) queue_.pop();
+    std::vector<int> live;
+    for (int f : pocket)
+      if (faces_[f].alive) live.push_back(f);
+    if (live.empty()) return;
+    const std::vector<int> faces = pocket_of(live.front());
+    Vec3 lo = x_[faces_[faces.front()].v[0]], hi = lo;
+    for (int f : faces)
+      for (int k : faces_[f].v) {
+        lo = lo.cwiseMin(x_[k]);
+        hi = hi.cwiseMax(x_[k]);
+      }
+    const Vec3 centre = 0.5 * (lo + hi);
+    const double reach = 0.5 * (hi - lo).norm();
+    for (auto& site : sites_)
+      if ((site.centre - centre).norm() < reach + site.radius) site.count = std::min(site.count, kMaxSiteAttempts / 2);
+    // Radius 0: the site only perturbs; the recoveries use the sites they make.
+    sites_.push_back({centre, 0.0, kMaxSiteAttempts / 2, reach});
+    max_recoveries_ = recoveries_ + kRefrontRecoveries;
+    for (int f : faces) {
+      faces_[f].level = 0;
+      push(f);
+    }
   }
 
   // The live front faces joined to `seed` by shared edges (breadth first, deterministic).
@@ -762,6 +815,8 @@ class Mesher {
     Vec3 p;
   };
   std::vector<Cand> cand_;
+  long max_recoveries_ = 0;  // opt_.max_recoveries, raised by each refront
+  int refronts_ = 0;
   long attempts_ = 0, recoveries_ = 0, tets_removed_ = 0, pockets_filled_ = 0, pocket_tets_ = 0;
   std::array<long, 7> rejects_{};
   long cand_count_ = 0;

@@ -12,7 +12,8 @@
 // few (FrontOptions::max_recoveries, a few per place): a face still stuck is parked, the front
 // closes around it, and each pocket of parked faces left at the end is made star-shaped with
 // respect to one new point by removing the tetrahedra behind the faces that see it badly, then
-// filled from that point (star_fill.hpp). The mesher therefore ends with a valid mesh or a
+// filled from that point (star_fill.hpp); a pocket that does not become star-shaped is handed
+// back to the front, a few times, with another perturbation and more recoveries. The mesher therefore ends with a valid mesh or a
 // del::Error (Exit::compute) naming the place, never a hang.
 #include <array>
 #include <string>
@@ -43,6 +44,7 @@ struct FrontStats {
   long face_attempts = 0;  ///< front faces taken from the queue
   long pockets_filled = 0; ///< pockets left by parked faces, filled from a kernel point (star_fill.hpp)
   long pocket_tets = 0;    ///< tetrahedra made by those fills
+  long refronts = 0;       ///< pockets handed back to the front (not star-shaped after growing)
   double seconds = 0;
 };
 

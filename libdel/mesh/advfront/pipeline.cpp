@@ -56,7 +56,7 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
     os << "advancing front: " << res.mesh.nodes.size() << " nodes, " << res.mesh.tets.size() << " tets in "
        << res.front.seconds << " s (" << res.front.recoveries << " cavity recoveries removing " << res.front.tets_removed
        << " tets; " << res.front.pockets_filled << " pockets filled from a kernel point with "
-       << res.front.pocket_tets << " tets)";
+       << res.front.pocket_tets << " tets; " << res.front.refronts << " pockets handed back to the front)";
     log.note(os.str());
   }
   Timer t_imp;
