@@ -21,8 +21,8 @@ Resolution resolution_named(const std::string& name) {
   // Growth and largest edge tuned so that the FX-35 and F-Wing wing files of the same name
   // give about the node counts of WINGS.md (see README.md for the measured counts).
   if (name == "tiny") return {name, 0.6, 1.2};
-  if (name == "coarse") return {name, 0.35, 0.6};
-  if (name == "production") return {name, 0.16, 0.3};
+  if (name == "coarse") return {name, 0.55, 0.6};
+  if (name == "production") return {name, 0.18, 0.3};
   DEL_FAIL(bad_input, "unknown resolution '" << name << "' (tiny, coarse, production)");
 }
 
