@@ -355,13 +355,22 @@ class Mesher {
             return reject(4);
           }
     }
-    near_.clear();
-    node_tree_.query(lo - pad, hi + pad, near_);
-    for (int n : near_) {
-      if (n == a || n == b || n == c || n == d) continue;
-      if (new_point && (x_[n] - x_[d]).squaredNorm() < clear2) return reject(5);
-      if (in_closed_tet(x_[a], x_[b], x_[c], x_[d], x_[n])) return reject(6);
-    }
+    // The front nodes in the box are vertices of the front faces found above (a node's faces'
+    // balls hold it), so no second query is needed: each vertex once, by a stamp.
+    const Vec3 qlo = lo - pad, qhi = hi + pad;
+    if (node_stamp_.size() < x_.size()) node_stamp_.resize(x_.size() + x_.size() / 2 + 16, 0);
+    ++stamp_;
+    for (int g : near_)
+      for (int n : faces_[g].v) {
+        if (node_stamp_[n] == stamp_) continue;
+        node_stamp_[n] = stamp_;
+        if (n == a || n == b || n == c || n == d) continue;
+        const Vec3& p = x_[n];
+        if (p.x() < qlo.x() || p.x() > qhi.x() || p.y() < qlo.y() || p.y() > qhi.y() || p.z() < qlo.z() || p.z() > qhi.z())
+          continue;
+        if (new_point && (p - x_[d]).squaredNorm() < clear2) return reject(5);
+        if (in_closed_tet(x_[a], x_[b], x_[c], x_[d], p)) return reject(6);
+      }
     return true;
   }
 
@@ -809,6 +818,8 @@ class Mesher {
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
   std::vector<RecoverySite> sites_;
   std::vector<int> near_;
+  std::vector<long> node_stamp_;  // valid(): nodes seen in this call have stamp_
+  long stamp_ = 0;
   struct Cand {
     double score;
     int node;  // -1: the new point `p`

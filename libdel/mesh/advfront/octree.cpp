@@ -50,18 +50,25 @@ void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
 }
 
 void BallOctree::split(int k) {
-  const int first = static_cast<int>(nodes_.size());
+  int first = static_cast<int>(nodes_.size());
+  if (!free_blocks_.empty()) {
+    first = free_blocks_.back();
+    free_blocks_.pop_back();
+  } else {
+    nodes_.resize(nodes_.size() + 8);
+  }
   const Box3 b = nodes_[k].box;
   const Eigen::Vector3d mid = 0.5 * (b.lo + b.hi);
   const int depth = nodes_[k].depth + 1;
   for (int oct = 0; oct < 8; ++oct) {
     Node c;
     c.depth = depth;
+    c.parent = k;
     c.box.lo = Eigen::Vector3d((oct & 1) ? mid.x() : b.lo.x(), (oct & 2) ? mid.y() : b.lo.y(),
                                (oct & 4) ? mid.z() : b.lo.z());
     c.box.hi = Eigen::Vector3d((oct & 1) ? b.hi.x() : mid.x(), (oct & 2) ? b.hi.y() : mid.y(),
                                (oct & 4) ? b.hi.z() : mid.z());
-    nodes_.push_back(std::move(c));
+    nodes_[first + oct] = std::move(c);
   }
   nodes_[k].first_child = first;
   std::vector<int> items = std::move(nodes_[k].items);
@@ -82,8 +89,31 @@ void BallOctree::remove(int id) {
   auto it = std::find(items.begin(), items.end(), id);
   // Keep the order of the others (determinism does not need it, but it keeps queries stable).
   items.erase(it);
+  const int leaf = slot_[id];
   slot_[id] = -1;
   --count_;
+  if (radius_[id] >= nodes_[leaf].max_r) {
+    // The leaf's bound was this ball: tighten it to the balls left (its ancestors keep theirs
+    // until they collapse).
+    double r = 0;
+    for (int other : items) r = std::max(r, radius_[other]);
+    nodes_[leaf].max_r = r;
+  }
+  if (items.empty() && nodes_[leaf].parent >= 0) collapse(nodes_[leaf].parent);
+}
+
+void BallOctree::collapse(int k) {
+  while (k >= 0) {
+    Node& n = nodes_[k];
+    for (int c = 0; c < 8; ++c) {
+      const Node& child = nodes_[n.first_child + c];
+      if (child.first_child >= 0 || !child.items.empty()) return;
+    }
+    free_blocks_.push_back(n.first_child);
+    n.first_child = -1;
+    n.max_r = 0;  // nothing is stored below any more
+    k = n.parent;
+  }
 }
 
 void BallOctree::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::vector<int>& out) const {

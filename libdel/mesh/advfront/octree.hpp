@@ -3,7 +3,9 @@
 // this box". It adapts to the strongly graded sizes of a tunnel mesh (fine sheath, coarse far
 // field), which a uniform grid cannot. Front faces are stored as their bounding balls, nodes as
 // balls of radius 0. Each octree node keeps the largest radius below it, so a box query widens
-// by exactly what is needed. Query results come in a deterministic order (insertion history
+// by exactly what is needed. The front sweeps through space, so a region fills and empties
+// again: an inner node whose children are all empty leaves becomes a leaf again (its radius
+// bound reset), else the queries would walk ever more empty, deep nodes with stale bounds. Query results come in a deterministic order (insertion history
 // only), which keeps the mesher deterministic.
 #include <Eigen/Core>
 #include <array>
@@ -40,11 +42,15 @@ class BallOctree {
     int first_child = -1;   // 8 consecutive children, or -1 for a leaf
     std::vector<int> items; // ids (leaves only)
     int depth = 0;
+    int parent = -1;
   };
   void split(int node);
+  /// Makes `node` a leaf again, upwards, while all its children are empty leaves.
+  void collapse(int node);
   int leaf_for(const Eigen::Vector3d& c) const;
 
   std::vector<Node> nodes_;
+  std::vector<int> free_blocks_;         // first ids of 8-node blocks freed by collapse
   std::vector<Eigen::Vector3d> centre_;  // by id
   std::vector<double> radius_;           // by id
   std::vector<int> slot_;                // by id: leaf node holding it, -1 when not stored

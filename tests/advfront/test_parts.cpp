@@ -1,0 +1,160 @@
+// The parts of the mesher checked on their own against numbers worked out by hand or by brute
+// force: the ball octree (with removals that collapse emptied subtrees), edge removal on the
+// ring of a bipyramid, and the smoothing of a node inside a symmetric star.
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "libdel/mesh/advfront/cell_set.hpp"
+#include "libdel/mesh/advfront/octree.hpp"
+#include "libdel/mesh/advfront/smooth.hpp"
+#include "libdel/mesh/advfront/swaps.hpp"
+
+namespace {
+
+using namespace del::advfront;
+
+// A bipyramid: apexes a = (0,0,-h) (node 0) and b = (0,0,h) (node 1), ring of n nodes on the
+// unit circle; n cells (a, b, p_i, p_{i+1}) around the edge ab, all positive.
+CellSet bipyramid(int n, double h) {
+  std::vector<Vec3> x{Vec3(0, 0, -h), Vec3(0, 0, h)};
+  for (int i = 0; i < n; ++i) x.emplace_back(std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.0);
+  std::vector<Cell> cells;
+  for (int i = 0; i < n; ++i) cells.push_back({0, 1, 2 + i, 2 + (i + 1) % n});
+  return CellSet(x, cells, static_cast<int>(x.size()));
+}
+
+double volume(const CellSet& m) {
+  double v = 0;
+  for (const Cell& c : m.live_cells()) v += signed_tet_volume(m.x[c[0]], m.x[c[1]], m.x[c[2]], m.x[c[3]]);
+  return v;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(octree_queries_match_brute_force) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  BallOctree tree({Vec3::Zero(), Vec3::Ones()}, 4, 20);
+  const int n = 3000;
+  std::vector<Vec3> c(n);
+  std::vector<double> r(n);
+  std::vector<char> in(n, 0);
+  for (int i = 0; i < n; ++i) {
+    // Mostly small balls packed near a corner (deep subtrees) and a few large ones.
+    const double s = i % 50 == 0 ? 1.0 : 0.05;
+    c[i] = s * Vec3(u(rng), u(rng), u(rng));
+    r[i] = i % 50 == 0 ? 0.2 * u(rng) : 0.01 * u(rng);
+    tree.insert(i, c[i], r[i]);
+    in[i] = 1;
+  }
+  auto check = [&](int queries) {
+    for (int q = 0; q < queries; ++q) {
+      const Vec3 lo(u(rng) * 0.06, u(rng) * 0.06, u(rng) * 0.06);
+      const Vec3 hi = lo + Vec3::Constant(0.02 * u(rng));
+      std::vector<int> got;
+      tree.query(lo, hi, got);
+      std::sort(got.begin(), got.end());
+      std::vector<int> want;
+      for (int i = 0; i < n; ++i) {
+        if (!in[i]) continue;
+        const Vec3 d = c[i] - c[i].cwiseMax(lo).cwiseMin(hi);
+        if (d.squaredNorm() <= r[i] * r[i]) want.push_back(i);
+      }
+      BOOST_REQUIRE(got == want);
+    }
+  };
+  check(200);
+  // Empty the packed corner (its subtrees collapse) and fill part of it again.
+  for (int i = 0; i < n; ++i)
+    if (i % 50 != 0 && i % 3 != 0) {
+      tree.remove(i);
+      in[i] = 0;
+    }
+  BOOST_CHECK_EQUAL(tree.size(), static_cast<std::size_t>(std::count(in.begin(), in.end(), 1)));
+  check(200);
+  for (int i = 0; i < n; i += 2)
+    if (!in[i]) {
+      tree.insert(i, c[i], r[i]);
+      in[i] = 1;
+    }
+  check(200);
+}
+
+BOOST_AUTO_TEST_CASE(edge_removal_of_a_tall_triangular_bipyramid) {
+  // Ring of 3 on the unit circle, apexes at +-1: the 3 cells around the axis have mean ratio
+  // 12 (3V)^(2/3) / sum l^2 with V = (1/6) 2 sin(120 deg) and sum l^2 = 4 + 4 * 2 + 3, i.e.
+  // 0.727; the 2 cells of the removal (the equilateral ring triangle, side sqrt 3, joined to
+  // each apex) have V = (3 sqrt3 / 4) / 3 and sum l^2 = 3 * 3 + 3 * 2, i.e. 0.953.
+  CellSet m = bipyramid(3, 1.0);
+  const double q_ring = 12 * std::pow(3 * 2 * std::sin(2 * M_PI / 3) / 6, 2.0 / 3.0) / 15.0;
+  const double q_pair = 12 * std::pow(3 * (3 * std::sqrt(3.0) / 4) / 3, 2.0 / 3.0) / 15.0;
+  BOOST_CHECK_CLOSE_FRACTION(m.worst(), q_ring, 1e-12);
+  const double v0 = volume(m);
+  BOOST_REQUIRE(remove_an_edge(m, 0));
+  const auto cells = m.live_cells();
+  BOOST_CHECK_EQUAL(cells.size(), 2u);
+  for (const Cell& c : cells) {
+    BOOST_CHECK(m.orientation(c) > 0);
+    BOOST_CHECK_CLOSE_FRACTION(m.quality(c), q_pair, 1e-12);
+  }
+  // Same polyhedron: the volume (two pyramids over the ring triangle) is kept to rounding.
+  BOOST_CHECK_CLOSE_FRACTION(volume(m), v0, 1e-12);
+  BOOST_CHECK_CLOSE_FRACTION(v0, 2.0 * (3 * std::sqrt(3.0) / 4) / 3, 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(edge_removal_of_rings_of_four_to_seven) {
+  for (int n = 4; n <= kMaxEdgeRing; ++n) {
+    // Apexes far apart (h = 4): the cells around the axis are needles. For large h the mean
+    // ratio of a cell of the ring goes like 12 (2 h sin(2 pi/n) / 2)^(2/3) / (8 h^2) and that of
+    // a ring triangle of area A joined to an apex like 12 (h A)^(2/3) / (3 h^2); even the
+    // thinnest ring triangle (A = sin(2 pi/n)(1 - cos(2 pi/n)), two neighbouring ring edges)
+    // wins for n <= 7, so the removal must happen.
+    CellSet m = bipyramid(n, 4.0);
+    const double before = m.worst(), v0 = volume(m);
+    BOOST_REQUIRE_MESSAGE(remove_an_edge(m, 0), "ring of " << n);
+    const auto cells = m.live_cells();
+    BOOST_CHECK_EQUAL(cells.size(), static_cast<std::size_t>(2 * (n - 2)));
+    for (const Cell& c : cells) BOOST_CHECK(m.orientation(c) > 0);
+    BOOST_CHECK_GT(m.worst(), before);
+    // Volume of the bipyramid: 2 (1/3) h area(regular n-gon of circumradius 1).
+    BOOST_CHECK_CLOSE_FRACTION(volume(m), v0, 1e-12);
+    BOOST_CHECK_CLOSE_FRACTION(v0, 2.0 / 3.0 * 4.0 * 0.5 * n * std::sin(2 * M_PI / n), 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(edge_on_the_boundary_is_kept) {
+  // Drop one cell of the ring: the edge ab now lies on the boundary (open ring).
+  CellSet m = bipyramid(5, 1.5);
+  m.replace({4}, {});
+  BOOST_CHECK(!remove_an_edge(m, 0));
+  BOOST_CHECK_EQUAL(m.live_cells().size(), 4u);
+}
+
+BOOST_AUTO_TEST_CASE(smoothing_centres_the_node_of_an_octahedron) {
+  // The 8 cells joining the faces of the octahedron +-e_i to a free node: by symmetry the sum
+  // of inverse mean ratios is smallest with the node at the centre (all 8 cells then have
+  // mean ratio 12 (3 * 1/6)^(2/3) / (3 + 3 * 2) = 0.840).
+  std::vector<Vec3> x{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1),
+                      Vec3(0.3, -0.2, 0.1)};
+  std::vector<Cell> cells;
+  for (int sx : {0, 1})
+    for (int sy : {2, 3})
+      for (int sz : {4, 5}) {
+        Cell c{sx, sy, sz, 6};
+        if (signed_tet_volume(x[c[0]], x[c[1]], x[c[2]], x[c[3]]) < 0) std::swap(c[0], c[1]);
+        cells.push_back(c);
+      }
+  CellSet m(x, cells, 6);
+  const double before = m.worst();
+  for (int round = 0; round < 20; ++round) smooth_node(m, 6, 5);
+  BOOST_CHECK_SMALL(m.x[6].norm(), 1e-3);
+  BOOST_CHECK_GT(m.worst(), before);
+  // The smallest mean ratio of the 8 changes linearly with the offset (each cell's gradient
+  // there is below 1 in size), so within 1e-3 of the centre it is within 1e-3 of 0.840.
+  BOOST_CHECK_CLOSE_FRACTION(m.worst(), 12 * std::pow(0.5, 2.0 / 3.0) / 9.0, 1e-3);
+  // Fixed nodes never move.
+  BOOST_CHECK(!smooth_node(m, 0, 5));
+}
