@@ -35,11 +35,11 @@ Eval evaluate(const Star& s, const Vec3& p, bool with_grad) {
     }
     const double S = (b - a).squaredNorm() + (c - a).squaredNorm() + (c - b).squaredNorm() + (p - a).squaredNorm() +
                      (p - b).squaredNorm() + (p - c).squaredNorm();
-    const double w = std::cbrt(3.0 * v);
-    const double inv = S / (12.0 * w * w);
-    e.f += inv;
-    e.qmin = std::min(e.qmin, 1.0 / inv);
-    if (with_grad) e.grad += inv * (2.0 * (3.0 * p - a - b - c) / S - (2.0 / 3.0) * (s.n[t] / 6.0) / v);
+    // (1/q)^3 = S^3 / (1728 (3V)^2): no cube root.
+    const double inv3 = S * S * S / (1728.0 * 9.0 * v * v);
+    e.f += inv3;
+    e.qmin = std::min(e.qmin, 1.0 / std::cbrt(inv3));
+    if (with_grad) e.grad += inv3 * (6.0 * (3.0 * p - a - b - c) / S - 2.0 * (s.n[t] / 6.0) / v);
   }
   return e;
 }
