@@ -322,11 +322,9 @@ class Mesher {
     const double eps = 1e-10 * L * L * L;
     // A new point also looks for faces and nodes within its clearance.
     const Vec3 pad = Vec3::Constant(new_point ? kLevelClearance[level] * h : 1e-9 * L);
-    near_.clear();
-    face_tree_.query(lo - pad, hi + pad, near_);
     const int new_face_v[3][3] = {{a, b, d}, {b, c, d}, {c, a, d}};
-    for (int g : near_) {
-      if (g == fid) continue;
+    // Conflict of the tet with front face g: the reason (as reject()), or -1.
+    auto conflict = [&](int g) -> int {
       const Tri& gv = faces_[g].v;
       // A front face that coincides with a side of the tet must face into it (it will close).
       bool coincide = false;
@@ -335,26 +333,45 @@ class Mesher {
         coincide = true;
         // nf is oriented outward of the tet; the front face must point into the tet, the
         // other way (else the tet would lie on the meshed side of it).
-        if (same_orientation(gv, nf[0], nf[1], nf[2])) return reject(1);
+        if (same_orientation(gv, nf[0], nf[1], nf[2])) return 1;
       }
-      if (coincide) continue;
+      if (coincide) return -1;
       if (new_point) {
         // Keep a new point off the front faces nearby: a point too close makes slivers later.
         const Vec3 q = closest_point_on_triangle(x_[d], x_[gv[0]], x_[gv[1]], x_[gv[2]]);
-        if ((q - x_[d]).squaredNorm() < clear2) return reject(2);
+        if ((q - x_[d]).squaredNorm() < clear2) return 2;
       }
-      if (separated(t, gv, eps)) continue;
+      if (separated(t, gv, eps)) return -1;
       for (int k = 0; k < 3; ++k)
-        if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x_)) return reject(3);
+        if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x_)) return 3;
       for (int k = 0; k < 3; ++k)
         for (const auto& nf : new_face_v)
           if (segment_triangle_conflict(gv[k], gv[(k + 1) % 3], nf[0], nf[1], nf[2], x_)) {
 #ifdef ADVFRONT_PARANOID
             if (explain_) fprintf(stderr, "  tet %d %d %d %d: front edge %d-%d (face %d: %d %d %d) crosses new face %d %d %d\n", a, b, c, d, gv[k], gv[(k + 1) % 3], g, gv[0], gv[1], gv[2], nf[0], nf[1], nf[2]);
 #endif
-            return reject(4);
+            return 4;
           }
+      return -1;
+    };
+    // Most refusals come from the front faces at the tet's own vertices: test those first, which
+    // spares the octree query for them (the query below would find them again: their balls hold
+    // a vertex of the tet).
+    if (face_stamp_.size() < faces_.size()) face_stamp_.resize(faces_.size() + faces_.size() / 2 + 16, 0);
+    ++stamp_;
+    for (int k : t) {
+      if (k >= static_cast<int>(node_faces_.size())) continue;  // a staged new point
+      for (int g : node_faces_[k]) {
+        if (g == fid || face_stamp_[g] == stamp_) continue;
+        face_stamp_[g] = stamp_;
+        if (const int why = conflict(g); why >= 0) return reject(why);
+      }
     }
+    near_.clear();
+    face_tree_.query(lo - pad, hi + pad, near_);
+    for (int g : near_)
+      if (g != fid && face_stamp_[g] != stamp_)
+        if (const int why = conflict(g); why >= 0) return reject(why);
     // The front nodes in the box are vertices of the front faces found above (a node's faces'
     // balls hold it), so no second query is needed: each vertex once, by a stamp.
     const Vec3 qlo = lo - pad, qhi = hi + pad;
@@ -818,7 +835,7 @@ class Mesher {
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
   std::vector<RecoverySite> sites_;
   std::vector<int> near_;
-  std::vector<long> node_stamp_;  // valid(): nodes seen in this call have stamp_
+  std::vector<long> node_stamp_, face_stamp_;  // valid(): nodes / faces seen in this call have stamp_
   long stamp_ = 0;
   struct Cand {
     double score;

@@ -25,6 +25,7 @@ constexpr int kToLast[4][4] = {{1, 3, 2, 0}, {0, 2, 3, 1}, {1, 0, 3, 2}, {0, 1, 
 
 Eval evaluate(const Star& s, const Vec3& p, bool with_grad) {
   Eval e;
+  double worst = 1;  // largest (1/q)^3; one cube root at the end
   for (std::size_t t = 0; t < s.tri.size(); ++t) {
     const auto& [a, b, c] = s.tri[t];
     const double v = s.n[t].dot(p - a) / 6.0;
@@ -38,9 +39,10 @@ Eval evaluate(const Star& s, const Vec3& p, bool with_grad) {
     // (1/q)^3 = S^3 / (1728 (3V)^2): no cube root.
     const double inv3 = S * S * S / (1728.0 * 9.0 * v * v);
     e.f += inv3;
-    e.qmin = std::min(e.qmin, 1.0 / std::cbrt(inv3));
+    worst = std::max(worst, inv3);
     if (with_grad) e.grad += inv3 * (6.0 * (3.0 * p - a - b - c) / S - 2.0 * (s.n[t] / 6.0) / v);
   }
+  e.qmin = 1.0 / std::cbrt(worst);
   return e;
 }
 
