@@ -18,9 +18,12 @@ int CellSet::orientation(const Cell& c) const { return orient3d(x[c[0]], x[c[1]]
 
 std::vector<int> CellSet::sharing(std::initializer_list<int> nodes) const {
   std::vector<int> out;
-  for (int t : node_cells[*nodes.begin()]) {
+  const int first = *nodes.begin();
+  for (int t : node_cells[first]) {
+    const Cell& c = cells[t];
     bool all = true;
-    for (int k : nodes) all = all && std::find(cells[t].begin(), cells[t].end(), k) != cells[t].end();
+    for (int k : nodes)
+      if (k != first) all = all && (c[0] == k || c[1] == k || c[2] == k || c[3] == k);
     if (all) out.push_back(t);
   }
   return out;

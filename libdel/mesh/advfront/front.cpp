@@ -549,10 +549,14 @@ class Mesher {
   bool fill_pockets(bool may_refront) {
     long removals = 0;
     const long max_removals = 200 + 20 * static_cast<long>(n_fixed_);
+    // Faces never come back to life and new ones are appended: the first live face is found
+    // from where the last search stopped (a scan from 0 per pocket was quadratic).
+    int cursor = 0;
     for (;;) {
       int seed = -1;
-      for (int f = 0; f < static_cast<int>(faces_.size()) && seed < 0; ++f)
+      for (int f = cursor; f < static_cast<int>(faces_.size()) && seed < 0; ++f)
         if (faces_[f].alive) seed = f;
+      cursor = std::max(cursor, seed);
       if (seed < 0) break;
       std::vector<int> pocket = pocket_of(seed);
       std::vector<Tri> tris;

@@ -11,16 +11,18 @@ BallOctree::BallOctree(const Box3& root, int bucket, int max_depth)
   const Eigen::Vector3d pad = 1e-9 * (root.hi - root.lo).cwiseAbs() + Eigen::Vector3d::Constant(1e-12);
   n.box = {root.lo - pad, root.hi + pad};
   nodes_.push_back(std::move(n));
+  sync(0);
 }
 
-int BallOctree::leaf_for(const Eigen::Vector3d& c) const {
-  int k = 0;
-  while (nodes_[k].first_child >= 0) {
-    const Eigen::Vector3d mid = 0.5 * (nodes_[k].box.lo + nodes_[k].box.hi);
-    const int oct = (c.x() > mid.x() ? 1 : 0) | (c.y() > mid.y() ? 2 : 0) | (c.z() > mid.z() ? 4 : 0);
-    k = nodes_[k].first_child + oct;
+void BallOctree::sync(int k) {
+  if (reach_.size() < nodes_.size()) reach_.resize(nodes_.size());
+  const Node& n = nodes_[k];
+  Reach& r = reach_[k];
+  for (int a = 0; a < 3; ++a) {
+    r.lo[a] = n.box.lo[a] - n.max_r;
+    r.hi[a] = n.box.hi[a] + n.max_r;
   }
-  return k;
+  r.first_child = n.first_child;
 }
 
 void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
@@ -36,7 +38,10 @@ void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
   // Walk down updating the subtree radius bound.
   int k = 0;
   for (;;) {
-    nodes_[k].max_r = std::max(nodes_[k].max_r, radius);
+    if (radius > nodes_[k].max_r) {
+      nodes_[k].max_r = radius;
+      sync(k);
+    }
     if (nodes_[k].first_child < 0) break;
     const Eigen::Vector3d mid = 0.5 * (nodes_[k].box.lo + nodes_[k].box.hi);
     const int oct = (centre.x() > mid.x() ? 1 : 0) | (centre.y() > mid.y() ? 2 : 0) |
@@ -81,6 +86,8 @@ void BallOctree::split(int k) {
     child.max_r = std::max(child.max_r, radius_[id]);
     slot_[id] = first + oct;
   }
+  sync(k);
+  for (int oct = 0; oct < 8; ++oct) sync(first + oct);
 }
 
 void BallOctree::remove(int id) {
@@ -98,6 +105,7 @@ void BallOctree::remove(int id) {
     double r = 0;
     for (int other : items) r = std::max(r, radius_[other]);
     nodes_[leaf].max_r = r;
+    sync(leaf);
   }
   if (items.empty() && nodes_[leaf].parent >= 0) collapse(nodes_[leaf].parent);
 }
@@ -112,6 +120,7 @@ void BallOctree::collapse(int k) {
     free_blocks_.push_back(n.first_child);
     n.first_child = -1;
     n.max_r = 0;  // nothing is stored below any more
+    sync(k);
     k = n.parent;
   }
 }
@@ -122,15 +131,16 @@ void BallOctree::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    const double r = n.max_r;
-    if (n.box.lo.x() - r > hi.x() || n.box.hi.x() + r < lo.x() || n.box.lo.y() - r > hi.y() ||
-        n.box.hi.y() + r < lo.y() || n.box.lo.z() - r > hi.z() || n.box.hi.z() + r < lo.z())
+    const int k = stack[--top];
+    const Reach& r = reach_[k];
+    if (r.lo[0] > hi.x() || r.hi[0] < lo.x() || r.lo[1] > hi.y() || r.hi[1] < lo.y() || r.lo[2] > hi.z() ||
+        r.hi[2] < lo.z())
       continue;
-    if (n.first_child >= 0) {
-      for (int c = 7; c >= 0; --c) stack[top++] = n.first_child + c;
+    if (r.first_child >= 0) {
+      for (int c = 7; c >= 0; --c) stack[top++] = r.first_child + c;
       continue;
     }
+    const Node& n = nodes_[k];
     for (int id : n.items) {
       const Eigen::Vector3d& c = centre_[id];
       // squared distance from the centre to the box

@@ -47,9 +47,17 @@ class BallOctree {
   void split(int node);
   /// Makes `node` a leaf again, upwards, while all its children are empty leaves.
   void collapse(int node);
-  int leaf_for(const Eigen::Vector3d& c) const;
+
+  // What a query reads of a node, packed apart from the rest (the walk is bound by memory): the
+  // box widened by the node's radius bound, and its children. reach_[k] follows nodes_[k].
+  struct Reach {
+    double lo[3], hi[3];
+    int first_child = -1;
+  };
+  void sync(int node);
 
   std::vector<Node> nodes_;
+  std::vector<Reach> reach_;
   std::vector<int> free_blocks_;         // first ids of 8-node blocks freed by collapse
   std::vector<Eigen::Vector3d> centre_;  // by id
   std::vector<double> radius_;           // by id
