@@ -2,7 +2,7 @@
 # Benchmark of the volume mesher: meshes the same closed surface with advfront and, when they
 # are installed, Netgen (python3-netgen, its volume mesher on the given surface), gmsh -3
 # (Delaunay and HXT) and tetgen -pq1.2Y, all keeping the input surface, and prints one table:
-# nodes, tetrahedra, wall time, tetrahedra per second, peak memory, minimum and 1st percentile
+# nodes, tetrahedra, wall and CPU time, tetrahedra per CPU second, peak memory, minimum and 1st percentile
 # of the per-cell minimum dihedral angle, share of cells under 10 degrees, mean and minimum
 # radius ratio (3 r_in / R_circ). One core each (OMP_NUM_THREADS=1).
 #
@@ -38,9 +38,9 @@ export OMP_NUM_THREADS=1
 results="$work/results.txt"
 : > "$results"
 
-timed() {  # timed NAME CMD...: runs CMD, appends "NAME wall_s peak_kb" to $work/times
+timed() {  # timed NAME CMD...: runs CMD, appends "NAME wall_s peak_kb user_s sys_s" to $work/times
   local name=$1; shift
-  if /usr/bin/time -f "%e %M" -o "$work/time.$name" "$@" > "$work/log.$name" 2>&1; then
+  if /usr/bin/time -f "%e %M %U %S" -o "$work/time.$name" "$@" > "$work/log.$name" 2>&1; then
     echo "$name $(cat "$work/time.$name")" >> "$work/times"
   else
     echo "$name failed (see below)"; tail -3 "$work/log.$name"
@@ -154,15 +154,18 @@ def metrics(P, T):
     rr = 3 * r / R
     return len(P), len(T), mind.min(), np.percentile(mind, 1), 100 * np.mean(mind < 10), rr.mean(), rr.min()
 work = sys.argv[1]
-print(f"{'mesher':15s} {'nodes':>8s} {'tets':>9s} {'wall s':>7s} {'tets/s':>9s} {'peak MB':>8s} {'min dih':>8s} {'p1 dih':>7s} {'<10deg %':>9s} {'mean rr':>8s} {'min rr':>7s}")
+# CPU s (user + system) beside wall s: on a machine shared with other jobs the wall time of a
+# one-core run is inflated by waiting, the CPU time much less.
+print(f"{'mesher':15s} {'nodes':>8s} {'tets':>9s} {'wall s':>7s} {'CPU s':>7s} {'tets/s':>9s} {'peak MB':>8s} {'min dih':>8s} {'p1 dih':>7s} {'<10deg %':>9s} {'mean rr':>8s} {'min rr':>7s}")
 for line in open(f"{work}/times"):
-    name, wall, kb = line.split()
+    name, wall, kb, user, system = line.split()
+    cpu = float(user) + float(system)
     try:
         P, T = read(name, work)
         nn, nt, mn, p1, under, mrr, minrr = metrics(np.asarray(P, float), np.asarray(T))
     except Exception as e:
         print(f"{name:15s} could not read its mesh: {e}"); continue
     wall = float(wall)
-    print(f"{name:15s} {nn:8d} {nt:9d} {wall:7.2f} {nt / max(wall, 1e-9):9.0f} {float(kb) / 1024:8.0f} {mn:8.2f} {p1:7.2f} {under:9.3f} {mrr:8.3f} {minrr:7.3f}")
+    print(f"{name:15s} {nn:8d} {nt:9d} {wall:7.2f} {cpu:7.2f} {nt / max(cpu, 1e-9):9.0f} {float(kb) / 1024:8.0f} {mn:8.2f} {p1:7.2f} {under:9.3f} {mrr:8.3f} {minrr:7.3f}")
 PY
 $py "$work/quality.py" "$work"

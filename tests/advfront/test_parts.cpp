@@ -93,7 +93,8 @@ BOOST_AUTO_TEST_CASE(edge_removal_of_a_tall_triangular_bipyramid) {
   const double q_pair = 12 * std::pow(3 * (3 * std::sqrt(3.0) / 4) / 3, 2.0 / 3.0) / 15.0;
   BOOST_CHECK_CLOSE_FRACTION(m.worst(), q_ring, 1e-12);
   const double v0 = volume(m);
-  BOOST_REQUIRE(remove_an_edge(m, 0));
+  EdgeMemo memo;
+  BOOST_REQUIRE(remove_an_edge(m, 0, memo));
   const auto cells = m.live_cells();
   BOOST_CHECK_EQUAL(cells.size(), 2u);
   for (const Cell& c : cells) {
@@ -114,7 +115,8 @@ BOOST_AUTO_TEST_CASE(edge_removal_of_rings_of_four_to_seven) {
     // wins for n <= 7, so the removal must happen.
     CellSet m = bipyramid(n, 4.0);
     const double before = m.worst(), v0 = volume(m);
-    BOOST_REQUIRE_MESSAGE(remove_an_edge(m, 0), "ring of " << n);
+    EdgeMemo memo;
+    BOOST_REQUIRE_MESSAGE(remove_an_edge(m, 0, memo), "ring of " << n);
     const auto cells = m.live_cells();
     BOOST_CHECK_EQUAL(cells.size(), static_cast<std::size_t>(2 * (n - 2)));
     for (const Cell& c : cells) BOOST_CHECK(m.orientation(c) > 0);
@@ -129,7 +131,10 @@ BOOST_AUTO_TEST_CASE(edge_on_the_boundary_is_kept) {
   // Drop one cell of the ring: the edge ab now lies on the boundary (open ring).
   CellSet m = bipyramid(5, 1.5);
   m.replace({4}, {});
-  BOOST_CHECK(!remove_an_edge(m, 0));
+  EdgeMemo memo;
+  BOOST_CHECK(!remove_an_edge(m, 0, memo));
+  // Its edges are remembered as tried: a second call in the same round does not look again.
+  BOOST_CHECK_EQUAL(memo.size(), 6u);
   BOOST_CHECK_EQUAL(m.live_cells().size(), 4u);
 }
 

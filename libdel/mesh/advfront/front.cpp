@@ -71,6 +71,8 @@ struct Face {
   Tri v;
   int level = 0;
   bool alive = true;
+  Vec3 centre = Vec3::Zero();  // bounding ball, as stored in the face octree
+  double radius = 0;
 };
 
 struct QueueEntry {
@@ -202,8 +204,6 @@ class Mesher {
 
   void new_face(const Tri& v) {
     const int id = static_cast<int>(faces_.size());
-    faces_.push_back({v, 0, true});
-    face_of_.emplace(face_key(v[0], v[1], v[2]), id);
     const Vec3 c = (x_[v[0]] + x_[v[1]] + x_[v[2]]) / 3.0;
     double r = 0;
     for (int k = 0; k < 3; ++k) {
@@ -211,7 +211,10 @@ class Mesher {
       if (node_faces_[v[k]].empty()) node_tree_.insert(v[k], x_[v[k]], 0.0);
       node_faces_[v[k]].push_back(id);
     }
-    face_tree_.insert(id, c, r * (1 + 1e-9) + 1e-300);
+    r = r * (1 + 1e-9) + 1e-300;
+    faces_.push_back({v, 0, true, c, r});
+    face_of_.emplace(face_key(v[0], v[1], v[2]), id);
+    face_tree_.insert(id, c, r);
     push(id);
   }
 
@@ -323,21 +326,25 @@ class Mesher {
     // A new point also looks for faces and nodes within its clearance.
     const Vec3 pad = Vec3::Constant(new_point ? kLevelClearance[level] * h : 1e-9 * L);
     const int new_face_v[3][3] = {{a, b, d}, {b, c, d}, {c, a, d}};
+    const std::uint64_t new_key[3] = {face_key(a, b, d), face_key(b, c, d), face_key(c, a, d)};
     // Conflict of the tet with front face g: the reason (as reject()), or -1.
     auto conflict = [&](int g) -> int {
       const Tri& gv = faces_[g].v;
       // A front face that coincides with a side of the tet must face into it (it will close).
       bool coincide = false;
-      for (const auto& nf : new_face_v) {
-        if (face_key(gv[0], gv[1], gv[2]) != face_key(nf[0], nf[1], nf[2])) continue;
+      const std::uint64_t key = face_key(gv[0], gv[1], gv[2]);
+      for (int j = 0; j < 3; ++j) {
+        const auto& nf = new_face_v[j];
+        if (key != new_key[j]) continue;
         coincide = true;
         // nf is oriented outward of the tet; the front face must point into the tet, the
         // other way (else the tet would lie on the meshed side of it).
         if (same_orientation(gv, nf[0], nf[1], nf[2])) return 1;
       }
       if (coincide) return -1;
-      if (new_point) {
-        // Keep a new point off the front faces nearby: a point too close makes slivers later.
+      // Keep a new point off the front faces nearby: a point too close makes slivers later. (A
+      // face whose bounding ball is farther than the clearance cannot be that close.)
+      if (new_point && (faces_[g].centre - x_[d]).norm() - faces_[g].radius < kLevelClearance[level] * h) {
         const Vec3 q = closest_point_on_triangle(x_[d], x_[gv[0]], x_[gv[1]], x_[gv[2]]);
         if ((q - x_[d]).squaredNorm() < clear2) return 2;
       }

@@ -16,9 +16,10 @@ constexpr double kSwapTarget = 0.75;
 constexpr int kSmoothSteps = 2;
 
 void swap_round(CellSet& m, ImproveStats& st) {
+  EdgeMemo memo;
   for (int t : m.cells_below(kSwapTarget)) {
     if (!m.alive[t] || m.q[t] >= kSwapTarget) continue;
-    if (remove_an_edge(m, t))
+    if (remove_an_edge(m, t, memo))
       ++st.edge_removals;
     else if (swap_a_face(m, t))
       ++st.swaps23;

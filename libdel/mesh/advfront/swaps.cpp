@@ -41,11 +41,14 @@ std::vector<int> edge_ring(const CellSet& m, int a, int b, const std::vector<int
 
 }  // namespace
 
-bool remove_an_edge(CellSet& m, int t) {
+bool remove_an_edge(CellSet& m, int t, EdgeMemo& memo) {
   static const int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   for (const auto& e : kEdges) {
     if (!m.alive[t]) return false;
     const int a = m.cells[t][e[0]], b = m.cells[t][e[1]];
+    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+    if (memo.count(key)) continue;
+    memo.insert(key);
     const std::vector<int> around = m.sharing({a, b});
     const std::vector<int> ring = edge_ring(m, a, b, around);
     const int n = static_cast<int>(ring.size());

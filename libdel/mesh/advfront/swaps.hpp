@@ -9,6 +9,9 @@
 // if it raises the smallest mean ratio of the cells it replaces and every new cell is positive
 // (exact orientation: the new cells then tile the same polyhedron). Boundary faces are never
 // swapped: an edge on the boundary has an open ring, a boundary face has one cell.
+#include <cstdint>
+#include <unordered_set>
+
 #include "libdel/mesh/advfront/cell_set.hpp"
 
 namespace del::advfront {
@@ -16,8 +19,14 @@ namespace del::advfront {
 /// Largest ring an edge removal considers (the search costs m^3).
 constexpr int kMaxEdgeRing = 7;
 
-/// Tries to remove each edge of cell t (best result first); true when one was removed.
-bool remove_an_edge(CellSet& m, int t);
+/// Edges (a < b, packed a * 2^32 + b) whose removal was tried without gain in this round: a
+/// cell under the target shares most of its edges with other such cells, and a ring that did
+/// not improve rarely does after a change elsewhere in the round.
+using EdgeMemo = std::unordered_set<std::uint64_t>;
+
+/// Tries to remove each edge of cell t not in `memo`; true when one was removed. Edges tried
+/// without gain go into `memo`.
+bool remove_an_edge(CellSet& m, int t, EdgeMemo& memo);
 
 /// Tries the 2-3 swap on each face of cell t; true when one was done.
 bool swap_a_face(CellSet& m, int t);
