@@ -42,7 +42,7 @@ constexpr int kMaxPocketRounds = 30;
 // recoveries and another perturbation) before the mesher gives up.
 constexpr int kMaxRefronts = 6;
 // Recoveries granted for each such hand-back.
-constexpr int kRefrontRecoveries = 20;
+constexpr int kRefrontRecoveries = 5;
 // The last level used to accept mean ratio 1e-4 (the recovery needed it); with the pocket fill
 // behind it, a face that cannot get a tet of 0.04 is parked instead.
 constexpr double kLevelQuality[kLevels] = {0.30, 0.15, 0.04, 0.02};

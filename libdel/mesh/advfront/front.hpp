@@ -28,7 +28,7 @@ namespace del::advfront {
 
 struct FrontOptions {
   long max_nodes = 2'000'000;     ///< hard cap while meshing (a packing key needs < 2^21)
-  int max_recoveries = 20;        ///< cavity recoveries; later stuck faces are parked for the pocket fill
+  int max_recoveries = 5;        ///< cavity recoveries; later stuck faces are parked for the pocket fill
   std::string debug_path;         ///< legacy VTK of the failing neighbourhood ("" = none)
 };
 
