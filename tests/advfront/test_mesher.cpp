@@ -40,14 +40,14 @@ BOOST_AUTO_TEST_CASE(cube_fills_its_volume) {
   const auto sum = checks::check_valid(r, oriented, 0);
   // Volume: unit cube; 1e-10 relative covers the rounding of summing ~1e3 cell volumes.
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 1.0, 1e-10);
-  // Quality: a uniform size field inside a cube is the easy case; an advancing front with
-  // swaps and smoothing gives no cell under 10 degrees here (Netgen-class meshers reach a
-  // 1st-percentile dihedral well above 20 degrees).
-  BOOST_CHECK_GT(r.quality.min_dihedral, 10 * kDeg);
-  BOOST_CHECK_GT(r.quality.p1_min_dihedral, 20 * kDeg);
+  // Quality: a uniform size field inside a cube is the easy case; with edge removal and
+  // smoothing no cell is under 20 degrees and the 1st percentile is above the 25 degrees of
+  // issue 3 (measured 29.5 and 33.0 deg).
+  BOOST_CHECK_GT(r.quality.min_dihedral, 20 * kDeg);
+  BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
   // Mean radius ratio: most of these ~700 cells touch the structured wall grid (right
-  // triangles), which caps them near 0.75; 0.72 is the bound.
-  BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.72);
+  // triangles), which caps them near 0.8 (measured 0.797); 0.77 is the bound.
+  BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.77);
 }
 
 BOOST_AUTO_TEST_CASE(sphere_in_box) {
@@ -60,10 +60,12 @@ BOOST_AUTO_TEST_CASE(sphere_in_box) {
   const double body = 8.0 - fixtures::signed_volume(oriented);
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 8.0 - body, 1e-10);
   BOOST_CHECK(body > 0.9 * 4.0 / 3.0 * M_PI * 0.064 && body < 4.0 / 3.0 * M_PI * 0.064);  // inscribed polyhedron
-  // Graded from the sphere (size ~0.08) to the box (0.4): the gradation costs some quality.
-  BOOST_CHECK_GT(r.quality.min_dihedral, 5 * kDeg);
-  BOOST_CHECK_GT(r.quality.p1_min_dihedral, 15 * kDeg);
-  BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.7);
+  // Graded from the sphere (size ~0.08) to the box (0.4): the gradation costs some quality at
+  // the worst cell (measured 20.4 deg; bound 12), not in the bulk: the goals of issue 3,
+  // p1 >= 25 deg and mean radius ratio >= 0.80 (measured 30.1 deg, 0.825).
+  BOOST_CHECK_GT(r.quality.min_dihedral, 12 * kDeg);
+  BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
+  BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.80);
 }
 
 BOOST_AUTO_TEST_CASE(thin_plate_with_sharp_edges) {
@@ -73,10 +75,13 @@ BOOST_AUTO_TEST_CASE(thin_plate_with_sharp_edges) {
   const auto sum = checks::check_valid(r, oriented, 1);
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, fixtures::signed_volume(oriented), 1e-10);
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 3.0 * 1.5 * 2.0 - (3.0 * 1.5 * 2.0 - fixtures::signed_volume(oriented)), 1e-12);
-  // The skins are 2 % thick and meet at sharp edges: cells there are squeezed, so the bound
-  // is looser than for the cube.
-  BOOST_CHECK_GT(r.quality.min_dihedral, 3 * kDeg);
-  BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.65);
+  // The skins are 2 % thick and meet at sharp edges, and the caps are strips as thin as the
+  // section (triangles 0.1 long and at most 0.02 high): cells there are squeezed by the
+  // input, so the bounds are looser than for the cube
+  // (measured: worst 10.3 deg, p1 23.7 deg, mean radius ratio 0.813).
+  BOOST_CHECK_GT(r.quality.min_dihedral, 5 * kDeg);
+  BOOST_CHECK_GT(r.quality.p1_min_dihedral, 20 * kDeg);
+  BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.78);
 }
 
 BOOST_AUTO_TEST_CASE(same_input_same_mesh) {

@@ -109,15 +109,16 @@ void check_wing(const std::string& model, double semispan_chords) {
   BOOST_CHECK(std::all_of(used.begin(), used.end(), [](int u) { return u; }));
   const long chi = static_cast<long>(nn) - static_cast<long>(edges.size()) + static_cast<long>(faces.size()) - static_cast<long>(nt);
   BOOST_CHECK_EQUAL(chi, 1);
-  // Quality: the 3 %-thick skins with a sharp trailing edge force some flat cells where the
-  // wall meets the wing; the bulk must still be regular: 1st percentile of the per-cell
-  // minimum dihedral above 20 deg and mean radius ratio above 0.7 (Netgen-class meshers give
-  // ~30 deg and ~0.84, tetgen -q1.2 ~12 deg and ~0.73 on comparable surfaces, issue 3).
+  // Quality: the goals of issue 3, Netgen's class: 1st percentile of the per-cell minimum
+  // dihedral at least 25 deg, mean radius ratio at least 0.80, and no cell under 10 deg (none
+  // is forced: the wing triangles of these files have no angle under 25 deg). Measured on the
+  // tiny files: p1 31.5 deg, rr 0.815-0.822, worst 22.6-25.3 deg (Netgen ~30 deg and ~0.83,
+  // tetgen -q1.2 ~13 deg and ~0.74 on the same surfaces, docs/mesh.md).
   const auto q = mesh.root().open_group("quality");
-  BOOST_CHECK_GT(q.attr_double("p1_min_dihedral"), 20.0 * M_PI / 180.0);
-  BOOST_CHECK_GT(q.attr_double("mean_radius_ratio"), 0.7);
-  BOOST_CHECK_LT(q.attr_double("share_under_10deg"), 0.002);
-  BOOST_CHECK_GT(q.attr_double("min_dihedral"), 0.0);
+  BOOST_CHECK_GT(q.attr_double("p1_min_dihedral"), 25.0 * M_PI / 180.0);
+  BOOST_CHECK_GT(q.attr_double("mean_radius_ratio"), 0.80);
+  BOOST_CHECK_EQUAL(q.attr_double("share_under_10deg"), 0.0);
+  BOOST_CHECK_GT(q.attr_double("min_dihedral"), 10.0 * M_PI / 180.0);
 }
 
 }  // namespace
