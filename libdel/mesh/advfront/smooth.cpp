@@ -8,10 +8,19 @@
 namespace del::advfront {
 namespace {
 
-// The cells around the moving node p as fixed triangles (a, b, c) with (a, b, c, p) positive.
+// The cells around the moving node p as fixed triangles (a, b, c) with (a, b, c, p) positive,
+// reduced to what the objective needs: 6 V = n . p - n . a with n = (b - a) x (c - a), and
+// S = (sum of the fixed edges squared + |a|^2 + |b|^2 + |c|^2) - 2 p . (a + b + c) + 3 |p|^2.
+struct StarCell {
+  Vec3 n;
+  double na;
+  Vec3 sum;      // a + b + c
+  double fixed;  // |b-a|^2 + |c-a|^2 + |c-b|^2 + |a|^2 + |b|^2 + |c|^2
+};
 struct Star {
-  std::vector<std::array<Vec3, 3>> tri;
-  std::vector<Vec3> n;  // (b - a) x (c - a): 6 grad V
+  Vec3 origin;  // the node's start: coordinates relative to it keep the expansions above exact
+                // to rounding of the local edge lengths, not of the distance from the axes
+  std::vector<StarCell> cell;
 };
 
 struct Eval {
@@ -23,24 +32,24 @@ struct Eval {
 // Even permutations that bring vertex i of a cell to the last place (orientation kept).
 constexpr int kToLast[4][4] = {{1, 3, 2, 0}, {0, 2, 3, 1}, {1, 0, 3, 2}, {0, 1, 2, 3}};
 
-Eval evaluate(const Star& s, const Vec3& p, bool with_grad) {
+Eval evaluate(const Star& s, const Vec3& position, bool with_grad) {
+  const Vec3 p = position - s.origin;
   Eval e;
   double worst = 1;  // largest (1/q)^3; one cube root at the end
-  for (std::size_t t = 0; t < s.tri.size(); ++t) {
-    const auto& [a, b, c] = s.tri[t];
-    const double v = s.n[t].dot(p - a) / 6.0;
+  const double pp = p.squaredNorm();
+  for (const StarCell& sc : s.cell) {
+    const double v = (sc.n.dot(p) - sc.na) / 6.0;
     if (v <= 0) {
       e.f = std::numeric_limits<double>::infinity();
       e.qmin = -1;
       return e;
     }
-    const double S = (b - a).squaredNorm() + (c - a).squaredNorm() + (c - b).squaredNorm() + (p - a).squaredNorm() +
-                     (p - b).squaredNorm() + (p - c).squaredNorm();
+    const double S = sc.fixed - 2.0 * p.dot(sc.sum) + 3.0 * pp;
     // (1/q)^3 = S^3 / (1728 (3V)^2): no cube root.
     const double inv3 = S * S * S / (1728.0 * 9.0 * v * v);
     e.f += inv3;
     worst = std::max(worst, inv3);
-    if (with_grad) e.grad += inv3 * (6.0 * (3.0 * p - a - b - c) / S - 2.0 * (s.n[t] / 6.0) / v);
+    if (with_grad) e.grad += inv3 * (6.0 * (3.0 * p - sc.sum) / S - 2.0 * (sc.n / 6.0) / v);
   }
   e.qmin = 1.0 / std::cbrt(worst);
   return e;
@@ -52,16 +61,19 @@ bool smooth_node(CellSet& m, int k, int iterations) {
   const auto& around = m.node_cells[k];
   if (around.empty() || k < m.n_fixed) return false;
   Star s;
+  s.origin = m.x[k];
   double l2 = 0;
   for (int t : around) {
     const Cell& c = m.cells[t];
     int i = 0;
     while (c[i] != k) ++i;
     const Cell r{c[kToLast[i][0]], c[kToLast[i][1]], c[kToLast[i][2]], c[kToLast[i][3]]};
-    const Vec3 &a = m.x[r[0]], &b = m.x[r[1]], &cc = m.x[r[2]];
-    s.tri.push_back({a, b, cc});
-    s.n.push_back((b - a).cross(cc - a));
-    l2 += (a - m.x[k]).squaredNorm() + (b - m.x[k]).squaredNorm() + (cc - m.x[k]).squaredNorm();
+    const Vec3 a = m.x[r[0]] - s.origin, b = m.x[r[1]] - s.origin, cc = m.x[r[2]] - s.origin;
+    const Vec3 n = (b - a).cross(cc - a);
+    s.cell.push_back({n, n.dot(a), a + b + cc,
+                      (b - a).squaredNorm() + (cc - a).squaredNorm() + (cc - b).squaredNorm() + a.squaredNorm() +
+                          b.squaredNorm() + cc.squaredNorm()});
+    l2 += a.squaredNorm() + b.squaredNorm() + cc.squaredNorm();
   }
   const double L = std::sqrt(l2 / (3.0 * around.size()));
   const Vec3 start = m.x[k];
