@@ -73,6 +73,7 @@ struct Face {
   bool alive = true;
   Vec3 centre = Vec3::Zero();  // bounding ball, as stored in the face octree
   double radius = 0;
+  double size = -1;            // background size at the centroid, once asked (a face is tried ~1.3 times)
 };
 
 struct QueueEntry {
@@ -411,7 +412,8 @@ class Mesher {
     int perturb = 0;
     for (const auto& site : sites_)
       if ((site.centre - m).squaredNorm() < site.reach * site.reach) perturb = std::max(perturb, site.count + 1);
-    const double h = std::clamp(size_(m), 0.6 * e, 1.4 * e);
+    if (faces_[fid].size < 0) faces_[fid].size = size_(m);
+    const double h = std::clamp(faces_[fid].size, 0.6 * e, 1.4 * e);
     const double r2 = ((A - m).squaredNorm() + (B - m).squaredNorm() + (C - m).squaredNorm()) / 3.0;
     const double height = std::sqrt(std::max(h * h - r2, 0.15 * h * h));
 
