@@ -147,8 +147,11 @@ int main(int argc, char** argv) {
     }
     DEL_REQUIRE(tag_rules.empty(), "--tag is an --import option (surface mode renames tags with --tag-map)");
     DEL_REQUIRE(input.empty() != surface_path.empty(), "give either a wing file or --surface FILE, not both or neither");
-    const Resolution res = resolution_named(resolution);
-    mo.growth = growth > 0 ? growth : res.growth;
+    Resolution res = resolution_named(resolution);
+    // An explicit growth sizes the tunnel walls too, not only the volume (the walls used to
+    // keep the named resolution's growth, so --growth changed the boundary only partly).
+    if (growth > 0) res.growth = growth;
+    mo.growth = res.growth;
     mo.debug_path = debug_path.empty() ? output + ".failure.vtk" : debug_path;
     std::filesystem::remove(mo.debug_path);
     MeshInfo info;
