@@ -1,6 +1,8 @@
 #include "libdel/mesh/advfront/swaps.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 
 #include "libdel/mesh/advfront/predicates.hpp"
@@ -8,35 +10,49 @@
 namespace del::advfront {
 namespace {
 
+// The cube of the mean ratio, q^3 = 1728 (3V)^2 / S^3 with the sign of V (geometry.hpp's
+// mean_ratio without the cube root): the search below only compares qualities, and q -> q^3 keeps
+// the order.
+double cubed_quality(const CellSet& m, const Cell& c) {
+  const Vec3 &a = m.x[c[0]], &b = m.x[c[1]], &cc = m.x[c[2]], &d = m.x[c[3]];
+  const double v = signed_tet_volume(a, b, cc, d);
+  const double S = (b - a).squaredNorm() + (cc - a).squaredNorm() + (d - a).squaredNorm() + (cc - b).squaredNorm() +
+                   (d - b).squaredNorm() + (d - cc).squaredNorm();
+  if (S <= 0) return 0;
+  const double w = 3.0 * v;
+  return std::copysign(1728.0 * w * w / (S * S * S), v);
+}
+
 // The ring of edge (a, b): the far vertices p_0 .. p_{m-1} of the cells around it, ordered so
-// that every cell (a, b, p_i, p_{i+1}) is positive (counter-clockwise seen from b). Empty when
-// the ring does not close (an edge on the boundary) or is longer than kMaxEdgeRing.
-std::vector<int> edge_ring(const CellSet& m, int a, int b, const std::vector<int>& around) {
+// that every cell (a, b, p_i, p_{i+1}) is positive (counter-clockwise seen from b). m, or 0
+// when the ring does not close (an edge on the boundary) or is longer than kMaxEdgeRing. Fixed
+// arrays: this runs for every edge of every cell under the target.
+int edge_ring(const CellSet& m, int a, int b, const std::vector<int>& around, std::array<int, kMaxEdgeRing>& ring) {
   const int n = static_cast<int>(around.size());
-  if (n < 3 || n > kMaxEdgeRing) return {};
+  if (n < 3 || n > kMaxEdgeRing) return 0;
   // Each cell gives an ordered pair (p, q) with (a, b, p, q) positive.
-  std::vector<std::array<int, 2>> pairs;
-  for (int t : around) {
+  std::array<std::array<int, 2>, kMaxEdgeRing> pairs{};
+  for (int i = 0; i < n; ++i) {
     int o[2], k = 0;
-    for (int v : m.cells[t])
+    for (int v : m.cells[around[i]])
       if (v != a && v != b) o[k++] = v;
     if (orient3d(m.x[a], m.x[b], m.x[o[0]], m.x[o[1]]) < 0) std::swap(o[0], o[1]);
-    pairs.push_back({o[0], o[1]});
+    pairs[i] = {o[0], o[1]};
   }
-  std::vector<int> ring{pairs[0][0], pairs[0][1]};
-  std::vector<char> used(n, 0);
+  std::array<char, kMaxEdgeRing> used{};
   used[0] = 1;
+  ring[0] = pairs[0][0];
+  int last = pairs[0][1];
   for (int step = 1; step < n; ++step) {
     int next = -1;
     for (int i = 0; i < n && next < 0; ++i)
-      if (!used[i] && pairs[i][0] == ring.back()) next = i;
-    if (next < 0) return {};
+      if (!used[i] && pairs[i][0] == last) next = i;
+    if (next < 0) return 0;
     used[next] = 1;
-    ring.push_back(pairs[next][1]);
+    ring[step] = last;
+    last = pairs[next][1];
   }
-  if (ring.back() != ring.front()) return {};
-  ring.pop_back();
-  return ring;
+  return last == ring[0] ? n : 0;
 }
 
 }  // namespace
@@ -50,23 +66,26 @@ bool remove_an_edge(CellSet& m, int t, EdgeMemo& memo) {
     if (memo.count(key)) continue;
     memo.insert(key);
     const std::vector<int> around = m.sharing({a, b});
-    const std::vector<int> ring = edge_ring(m, a, b, around);
-    const int n = static_cast<int>(ring.size());
+    std::array<int, kMaxEdgeRing> ring{};
+    const int n = edge_ring(m, a, b, around, ring);
     if (n == 0) continue;
     double before = 1;
     for (int c : around) before = std::min(before, m.q[c]);
+    // Compared as cubes (cubed_quality); the 1e-9 margin of improvement applies to q itself.
+    const double before3 = before * before * before;
+    const double need3 = (before + 1e-9) * (before + 1e-9) * (before + 1e-9);
     // Triangle (p_i, p_j, p_k), i < j < k, is counter-clockwise seen from b: cells
     // (p_i, p_j, p_k, b) and (p_i, p_k, p_j, a) are positive when valid.
     constexpr double kBad = -std::numeric_limits<double>::infinity();
     auto tri_quality = [&](int i, int j, int k) {
       const Cell cb{ring[i], ring[j], ring[k], b}, ca{ring[i], ring[k], ring[j], a};
-      const double qb = m.quality(cb), qa = m.quality(ca);
+      const double qb = cubed_quality(m, cb), qa = cubed_quality(m, ca);
       // Only a candidate that could win pays for the exact orientation tests.
-      if (std::min(qa, qb) <= before) return kBad;
+      if (std::min(qa, qb) <= before3) return kBad;
       if (m.orientation(cb) <= 0 || m.orientation(ca) <= 0) return kBad;
       return std::min(qa, qb);
     };
-    // best[i][j]: best smallest quality over triangulations of the sub-polygon p_i .. p_j.
+    // best[i][j]: best smallest (cubed) quality over triangulations of the sub-polygon p_i .. p_j.
     double best[kMaxEdgeRing][kMaxEdgeRing];
     int split[kMaxEdgeRing][kMaxEdgeRing];
     for (int i = 0; i + 1 < n; ++i) best[i][i + 1] = std::numeric_limits<double>::infinity();
@@ -85,7 +104,7 @@ bool remove_an_edge(CellSet& m, int t, EdgeMemo& memo) {
           }
         }
       }
-    if (!(best[0][n - 1] > before + 1e-9)) continue;
+    if (!(best[0][n - 1] > need3)) continue;
     std::vector<Cell> fresh;
     std::vector<std::array<int, 2>> stack{{0, n - 1}};
     while (!stack.empty()) {
