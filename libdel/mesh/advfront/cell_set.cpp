@@ -18,7 +18,10 @@ int CellSet::orientation(const Cell& c) const { return orient3d(x[c[0]], x[c[1]]
 
 std::vector<int> CellSet::sharing(std::initializer_list<int> nodes) const {
   std::vector<int> out;
-  const int first = *nodes.begin();
+  // Walk the shortest of the nodes' cell lists.
+  int first = *nodes.begin();
+  for (int k : nodes)
+    if (node_cells[k].size() < node_cells[first].size()) first = k;
   for (int t : node_cells[first]) {
     const Cell& c = cells[t];
     bool all = true;
