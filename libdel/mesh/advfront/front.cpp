@@ -38,6 +38,11 @@ constexpr int kMaxSiteAttempts = 6;
 // Rounds of growing a pocket (view point, then the tets behind the faces that see it badly)
 // before giving up with exit 1.
 constexpr int kMaxPocketRounds = 30;
+// Times a pocket that would not become star-shaped is handed back to the front (with more
+// recoveries and another perturbation) before the mesher gives up.
+constexpr int kMaxRefronts = 6;
+// Recoveries granted for each such hand-back.
+constexpr int kRefrontRecoveries = 5;
 // The last level used to accept mean ratio 1e-4 (the recovery needed it); with the pocket fill
 // behind it, a face that cannot get a tet of 0.04 is parked instead.
 constexpr double kLevelQuality[kLevels] = {0.30, 0.15, 0.04, 0.02};
@@ -66,6 +71,9 @@ struct Face {
   Tri v;
   int level = 0;
   bool alive = true;
+  Vec3 centre = Vec3::Zero();  // bounding ball, as stored in the face octree
+  double radius = 0;
+  double size = -1;            // background size at the centroid, once asked (a face is tried ~1.3 times)
 };
 
 struct QueueEntry {
@@ -116,6 +124,38 @@ class Mesher {
 
   TetMesh run(FrontStats* stats) {
     Timer timer;
+    max_recoveries_ = opt_.max_recoveries;
+    // A pocket that cannot be made star-shaped goes back to the front (fill_pockets); the
+    // front and the fill then run again, a bounded number of times.
+    for (int round = 0;; ++round) {
+      advance();
+      if (fill_pockets(round + 1 < kMaxRefronts)) break;
+    }
+    TetMesh out;
+    std::vector<int> map(x_.size(), -1);
+    for (int i = 0; i < static_cast<int>(x_.size()); ++i)
+      if (alive_node_[i]) {
+        map[i] = static_cast<int>(out.nodes.size());
+        out.nodes.push_back(x_[i]);
+      }
+    for (int t = 0; t < static_cast<int>(tets_.size()); ++t)
+      if (alive_tet_[t]) out.tets.push_back({map[tets_[t][0]], map[tets_[t][1]], map[tets_[t][2]], map[tets_[t][3]]});
+    out.n_boundary_nodes = n_fixed_;
+    if (stats) {
+      stats->recoveries = recoveries_;
+      stats->tets_removed = tets_removed_;
+      stats->face_attempts = attempts_;
+      stats->pockets_filled = pockets_filled_;
+      stats->pocket_tets = pocket_tets_;
+      stats->refronts = refronts_;
+      stats->seconds = timer.seconds();
+    }
+    return out;
+  }
+
+ private:
+  // The advancing front proper: faces from the queue, smallest first, until it is empty.
+  void advance() {
     while (!queue_.empty()) {
       const QueueEntry e = queue_.top();
       queue_.pop();
@@ -138,29 +178,8 @@ class Mesher {
         recover(e.id);  // or parks the face for fill_pockets
       }
     }
-    fill_pockets();
-    TetMesh out;
-    std::vector<int> map(x_.size(), -1);
-    for (int i = 0; i < static_cast<int>(x_.size()); ++i)
-      if (alive_node_[i]) {
-        map[i] = static_cast<int>(out.nodes.size());
-        out.nodes.push_back(x_[i]);
-      }
-    for (int t = 0; t < static_cast<int>(tets_.size()); ++t)
-      if (alive_tet_[t]) out.tets.push_back({map[tets_[t][0]], map[tets_[t][1]], map[tets_[t][2]], map[tets_[t][3]]});
-    out.n_boundary_nodes = n_fixed_;
-    if (stats) {
-      stats->recoveries = recoveries_;
-      stats->tets_removed = tets_removed_;
-      stats->face_attempts = attempts_;
-      stats->pockets_filled = pockets_filled_;
-      stats->pocket_tets = pocket_tets_;
-      stats->seconds = timer.seconds();
-    }
-    return out;
   }
 
- private:
   static Box3 make_box(const Surface& s) {
     Box3 b{s.nodes.colwise().minCoeff().transpose(), s.nodes.colwise().maxCoeff().transpose()};
     const Vec3 pad = 0.01 * (b.hi - b.lo) + Vec3::Constant(1e-9);
@@ -186,8 +205,6 @@ class Mesher {
 
   void new_face(const Tri& v) {
     const int id = static_cast<int>(faces_.size());
-    faces_.push_back({v, 0, true});
-    face_of_.emplace(face_key(v[0], v[1], v[2]), id);
     const Vec3 c = (x_[v[0]] + x_[v[1]] + x_[v[2]]) / 3.0;
     double r = 0;
     for (int k = 0; k < 3; ++k) {
@@ -195,7 +212,10 @@ class Mesher {
       if (node_faces_[v[k]].empty()) node_tree_.insert(v[k], x_[v[k]], 0.0);
       node_faces_[v[k]].push_back(id);
     }
-    face_tree_.insert(id, c, r * (1 + 1e-9) + 1e-300);
+    r = r * (1 + 1e-9) + 1e-300;
+    faces_.push_back({v, 0, true, c, r});
+    face_of_.emplace(face_key(v[0], v[1], v[2]), id);
+    face_tree_.insert(id, c, r);
     push(id);
   }
 
@@ -306,46 +326,76 @@ class Mesher {
     const double eps = 1e-10 * L * L * L;
     // A new point also looks for faces and nodes within its clearance.
     const Vec3 pad = Vec3::Constant(new_point ? kLevelClearance[level] * h : 1e-9 * L);
-    near_.clear();
-    face_tree_.query(lo - pad, hi + pad, near_);
     const int new_face_v[3][3] = {{a, b, d}, {b, c, d}, {c, a, d}};
-    for (int g : near_) {
-      if (g == fid) continue;
+    const std::uint64_t new_key[3] = {face_key(a, b, d), face_key(b, c, d), face_key(c, a, d)};
+    // Conflict of the tet with front face g: the reason (as reject()), or -1.
+    auto conflict = [&](int g) -> int {
       const Tri& gv = faces_[g].v;
       // A front face that coincides with a side of the tet must face into it (it will close).
       bool coincide = false;
-      for (const auto& nf : new_face_v) {
-        if (face_key(gv[0], gv[1], gv[2]) != face_key(nf[0], nf[1], nf[2])) continue;
+      const std::uint64_t key = face_key(gv[0], gv[1], gv[2]);
+      for (int j = 0; j < 3; ++j) {
+        const auto& nf = new_face_v[j];
+        if (key != new_key[j]) continue;
         coincide = true;
         // nf is oriented outward of the tet; the front face must point into the tet, the
         // other way (else the tet would lie on the meshed side of it).
-        if (same_orientation(gv, nf[0], nf[1], nf[2])) return reject(1);
+        if (same_orientation(gv, nf[0], nf[1], nf[2])) return 1;
       }
-      if (coincide) continue;
-      if (new_point) {
-        // Keep a new point off the front faces nearby: a point too close makes slivers later.
+      if (coincide) return -1;
+      // Keep a new point off the front faces nearby: a point too close makes slivers later. (A
+      // face whose bounding ball is farther than the clearance cannot be that close.)
+      if (new_point && (faces_[g].centre - x_[d]).norm() - faces_[g].radius < kLevelClearance[level] * h) {
         const Vec3 q = closest_point_on_triangle(x_[d], x_[gv[0]], x_[gv[1]], x_[gv[2]]);
-        if ((q - x_[d]).squaredNorm() < clear2) return reject(2);
+        if ((q - x_[d]).squaredNorm() < clear2) return 2;
       }
-      if (separated(t, gv, eps)) continue;
+      if (separated(t, gv, eps)) return -1;
       for (int k = 0; k < 3; ++k)
-        if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x_)) return reject(3);
+        if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x_)) return 3;
       for (int k = 0; k < 3; ++k)
         for (const auto& nf : new_face_v)
           if (segment_triangle_conflict(gv[k], gv[(k + 1) % 3], nf[0], nf[1], nf[2], x_)) {
 #ifdef ADVFRONT_PARANOID
             if (explain_) fprintf(stderr, "  tet %d %d %d %d: front edge %d-%d (face %d: %d %d %d) crosses new face %d %d %d\n", a, b, c, d, gv[k], gv[(k + 1) % 3], g, gv[0], gv[1], gv[2], nf[0], nf[1], nf[2]);
 #endif
-            return reject(4);
+            return 4;
           }
+      return -1;
+    };
+    // Most refusals come from the front faces at the tet's own vertices: test those first, which
+    // spares the octree query for them (the query below would find them again: their balls hold
+    // a vertex of the tet).
+    if (face_stamp_.size() < faces_.size()) face_stamp_.resize(faces_.size() + faces_.size() / 2 + 16, 0);
+    ++stamp_;
+    for (int k : t) {
+      if (k >= static_cast<int>(node_faces_.size())) continue;  // a staged new point
+      for (int g : node_faces_[k]) {
+        if (g == fid || face_stamp_[g] == stamp_) continue;
+        face_stamp_[g] = stamp_;
+        if (const int why = conflict(g); why >= 0) return reject(why);
+      }
     }
     near_.clear();
-    node_tree_.query(lo - pad, hi + pad, near_);
-    for (int n : near_) {
-      if (n == a || n == b || n == c || n == d) continue;
-      if (new_point && (x_[n] - x_[d]).squaredNorm() < clear2) return reject(5);
-      if (in_closed_tet(x_[a], x_[b], x_[c], x_[d], x_[n])) return reject(6);
-    }
+    face_tree_.query(lo - pad, hi + pad, near_);
+    for (int g : near_)
+      if (g != fid && face_stamp_[g] != stamp_)
+        if (const int why = conflict(g); why >= 0) return reject(why);
+    // The front nodes in the box are vertices of the front faces found above (a node's faces'
+    // balls hold it), so no second query is needed: each vertex once, by a stamp.
+    const Vec3 qlo = lo - pad, qhi = hi + pad;
+    if (node_stamp_.size() < x_.size()) node_stamp_.resize(x_.size() + x_.size() / 2 + 16, 0);
+    ++stamp_;
+    for (int g : near_)
+      for (int n : faces_[g].v) {
+        if (node_stamp_[n] == stamp_) continue;
+        node_stamp_[n] = stamp_;
+        if (n == a || n == b || n == c || n == d) continue;
+        const Vec3& p = x_[n];
+        if (p.x() < qlo.x() || p.x() > qhi.x() || p.y() < qlo.y() || p.y() > qhi.y() || p.z() < qlo.z() || p.z() > qhi.z())
+          continue;
+        if (new_point && (p - x_[d]).squaredNorm() < clear2) return reject(5);
+        if (in_closed_tet(x_[a], x_[b], x_[c], x_[d], p)) return reject(6);
+      }
     return true;
   }
 
@@ -362,12 +412,13 @@ class Mesher {
     int perturb = 0;
     for (const auto& site : sites_)
       if ((site.centre - m).squaredNorm() < site.reach * site.reach) perturb = std::max(perturb, site.count + 1);
-    const double h = std::clamp(size_(m), 0.6 * e, 1.4 * e);
+    if (faces_[fid].size < 0) faces_[fid].size = size_(m);
+    const double h = std::clamp(faces_[fid].size, 0.6 * e, 1.4 * e);
     const double r2 = ((A - m).squaredNorm() + (B - m).squaredNorm() + (C - m).squaredNorm()) / 3.0;
     const double height = std::sqrt(std::max(h * h - r2, 0.15 * h * h));
 
     Vec3 ideal = m + height * n;
-    if (perturb) ideal += 0.06 * std::min(perturb, 6) * h * jitter_direction(v, perturb);
+    if (perturb) ideal += 0.06 * std::min(perturb, 6) * h * jitter_direction(v, perturb + 7 * refronts_);
     const double R = kLevelRadius[level] * h;
     const double qmin = kLevelQuality[level];
 
@@ -455,7 +506,7 @@ class Mesher {
     // (the site's reach is set below, once the removal radius is known)
     // Too many attempts here (or in all): the face stays on the front, out of the queue; the
     // pocket around it is filled at the end, when the rest of the front has closed around it.
-    if (count > kMaxSiteAttempts || recoveries_ >= opt_.max_recoveries) return;
+    if (count > kMaxSiteAttempts || recoveries_ >= max_recoveries_) return;
     ++recoveries_;
     std::vector<int> removed;
     double R = 0;
@@ -501,15 +552,20 @@ class Mesher {
   // tetrahedron behind every pocket face that does not see p strictly is removed (the pocket
   // grows just where it must), until p sees the whole pocket, which is then filled by the cones
   // (face, p). A pocket face that does not see p and is an input triangle cannot be removed: a
-  // new p is chosen from the grown pocket. Gives up (exit 1, with the place) after
-  // kMaxPocketGrowth such restarts or a removal budget.
-  void fill_pockets() {
+  // new p is chosen from the grown pocket. After kMaxPocketRounds such rounds the pocket goes
+  // back to the front (refront; returns false); when that is no longer allowed, gives up
+  // (exit 1, with the place).
+  bool fill_pockets(bool may_refront) {
     long removals = 0;
     const long max_removals = 200 + 20 * static_cast<long>(n_fixed_);
+    // Faces never come back to life and new ones are appended: the first live face is found
+    // from where the last search stopped (a scan from 0 per pocket was quadratic).
+    int cursor = 0;
     for (;;) {
       int seed = -1;
-      for (int f = 0; f < static_cast<int>(faces_.size()) && seed < 0; ++f)
+      for (int f = cursor; f < static_cast<int>(faces_.size()) && seed < 0; ++f)
         if (faces_[f].alive) seed = f;
+      cursor = std::max(cursor, seed);
       if (seed < 0) break;
       std::vector<int> pocket = pocket_of(seed);
       std::vector<Tri> tris;
@@ -582,6 +638,10 @@ class Mesher {
         if (keep < 0) break;
         pocket = pocket_of(keep);
       }
+      if (!done && may_refront) {
+        refront(pocket);
+        return false;
+      }
       if (!done) {
         int nb = 0, seen = 0;
         const Vec3 p = view_point(x_, tris);
@@ -597,6 +657,38 @@ class Mesher {
       }
     }
     while (!queue_.empty()) queue_.pop();  // the fill does not use the queue
+    return true;
+  }
+
+  // A pocket the star fill could not handle (typically long, or folded around a front piece)
+  // goes back to the front: the faces it has grown to are queued at the first level, with
+  // another perturbation of the ideal points there and a fresh allowance of recoveries (the
+  // sites in it may recover again). The rest of the parked faces wait for the next fill.
+  void refront(const std::vector<int>& pocket) {
+    ++refronts_;
+    while (!queue_.empty()) queue_.pop();
+    std::vector<int> live;
+    for (int f : pocket)
+      if (faces_[f].alive) live.push_back(f);
+    if (live.empty()) return;
+    const std::vector<int> faces = pocket_of(live.front());
+    Vec3 lo = x_[faces_[faces.front()].v[0]], hi = lo;
+    for (int f : faces)
+      for (int k : faces_[f].v) {
+        lo = lo.cwiseMin(x_[k]);
+        hi = hi.cwiseMax(x_[k]);
+      }
+    const Vec3 centre = 0.5 * (lo + hi);
+    const double reach = 0.5 * (hi - lo).norm();
+    for (auto& site : sites_)
+      if ((site.centre - centre).norm() < reach + site.radius) site.count = std::min(site.count, kMaxSiteAttempts / 2);
+    // Radius 0: the site only perturbs; the recoveries use the sites they make.
+    sites_.push_back({centre, 0.0, kMaxSiteAttempts / 2, reach});
+    max_recoveries_ = recoveries_ + kRefrontRecoveries;
+    for (int f : faces) {
+      faces_[f].level = 0;
+      push(f);
+    }
   }
 
   // The live front faces joined to `seed` by shared edges (breadth first, deterministic).
@@ -756,12 +848,16 @@ class Mesher {
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
   std::vector<RecoverySite> sites_;
   std::vector<int> near_;
+  std::vector<long> node_stamp_, face_stamp_;  // valid(): nodes / faces seen in this call have stamp_
+  long stamp_ = 0;
   struct Cand {
     double score;
     int node;  // -1: the new point `p`
     Vec3 p;
   };
   std::vector<Cand> cand_;
+  long max_recoveries_ = 0;  // opt_.max_recoveries, raised by each refront
+  int refronts_ = 0;
   long attempts_ = 0, recoveries_ = 0, tets_removed_ = 0, pockets_filled_ = 0, pocket_tets_ = 0;
   std::array<long, 7> rejects_{};
   long cand_count_ = 0;
