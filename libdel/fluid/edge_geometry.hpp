@@ -47,6 +47,12 @@ struct EdgeGeometry {
   /// Mass entries (1 - a) m0 + a m1 of two geometries of the same topology (a = 1 gives m1
   /// exactly), and their lumped inverse: the stage masses of the per-step moving mesh.
   void interpolate_mass(const EdgeGeometry& m0, const EdgeGeometry& m1, double a);
+
+ private:
+  void reset_mass(Index n_edges, Index n_nodes);
+  /// Tet v (edges te) of volume vol into the masses: m_ik += V/20, m_ii += V/10, m_i += V/4.
+  void add_tet_mass(const Index* v, const Index* te, double vol);
+  void finish_mass();  ///< the lumped inverse
 };
 
 }  // namespace del::fluid

@@ -19,30 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Files {
-  fs::path dir;
-  std::string wing, modes, other;
-  Files() {
-    dir = fs::temp_directory_path() / ("del_delrun_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    structure::PlateMaterial m;
-    m.youngs_modulus = 71e9;
-    m.poisson_ratio = 0.3;
-    m.density = 2700;
-    m.thickness = 0.004;
-    const auto mesh = structure::testing::wing(structure::testing::fx35, 3, 3);
-    wing = (dir / "wing.h5").string();
-    modes = (dir / "modes.h5").string();
-    other = (dir / "other.h5").string();
-    corotational::testing::write_wing(wing, mesh, m, 1.0);
-    corotational::testing::write_wing(other, mesh, m, 1.0);
-    corotational::testing::write_modes(wing, modes, 4);
-  }
-  ~Files() { fs::remove_all(dir); }
-};
-
-const Files& files() {
-  static const Files f;
+const corotational::testing::WingFiles& files() {
+  static const corotational::testing::WingFiles f("delrun_cli", 3, 3, 4);
   return f;
 }
 

@@ -17,14 +17,7 @@ using namespace del::corotational;
 
 namespace {
 
-structure::PlateMaterial aluminium(double h) {
-  structure::PlateMaterial m;
-  m.youngs_modulus = 71e9;
-  m.poisson_ratio = 0.3;
-  m.density = 2700;
-  m.thickness = h;
-  return m;
-}
+using structure::testing::aluminium;
 
 Eigen::VectorXd frequencies(const structure::PlateMesh& mesh, const structure::PlateMaterial& mat,
                             const structure::SparseMatrix& mass, int count) {

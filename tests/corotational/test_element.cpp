@@ -15,14 +15,7 @@ using namespace del::corotational;
 
 namespace {
 
-structure::PlateMaterial aluminium(double h) {
-  structure::PlateMaterial m;
-  m.youngs_modulus = 71e9;
-  m.poisson_ratio = 0.3;
-  m.density = 2700;
-  m.thickness = h;
-  return m;
-}
+using structure::testing::aluminium;
 
 // A smooth, large, non-rigid deformation of a plate: bending, twist, stretching and rotations of
 // order 0.3 rad, plus a rigid rotation, so every term of the element (frame spin, von Karman,

@@ -16,30 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Case {
-  fs::path dir;
-  std::string wing, modes, other_wing;
-  Case() {
-    dir = fs::temp_directory_path() / ("del_structure_run_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    structure::PlateMaterial m;
-    m.youngs_modulus = 71e9;
-    m.poisson_ratio = 0.3;
-    m.density = 2700;
-    m.thickness = 0.004;
-    const auto mesh = structure::testing::wing(structure::testing::fx35, 4, 4);
-    wing = (dir / "wing.h5").string();
-    modes = (dir / "modes.h5").string();
-    other_wing = (dir / "other.h5").string();
-    corotational::testing::write_wing(wing, mesh, m, 1.0);
-    corotational::testing::write_wing(other_wing, mesh, m, 1.0);
-    corotational::testing::write_modes(wing, modes, 6);
-  }
-  ~Case() { fs::remove_all(dir); }
-};
-
-const Case& the_case() {
-  static const Case c;
+const corotational::testing::WingFiles& the_case() {
+  static const corotational::testing::WingFiles c("structure_run", 4, 4, 6);
   return c;
 }
 
@@ -102,7 +80,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_3) {
   o.run_dir = (c.dir / "bad").string();
   o.cycles = 0.1;
   auto m = o;
-  m.wing = c.other_wing;  // modes.h5 was not made from this wing.h5
+  m.wing = c.other;  // modes.h5 was not made from this wing.h5
   expect_bad(m, "mismatched lineage");
   m = o;
   m.kick_mode = "7Q";

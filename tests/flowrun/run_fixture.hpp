@@ -6,6 +6,7 @@
 #include "libdel/core/log.hpp"
 #include "libdel/io/product.hpp"
 #include "libdel/solver/flow/flow_run.hpp"
+#include "tests/flowrun/channel_mesh.hpp"
 
 namespace del::flowrun::test {
 
@@ -32,6 +33,16 @@ inline FlowRunOptions base_options(const std::string& mesh, const std::string& r
   o.ref_chord = 1.0;
   o.max_steps = 10;
   return o;
+}
+
+/// The base options of a run in d/run on a bump channel of nx x nz cells (written to d/mesh.h5).
+inline FlowRunOptions channel_run(const Scratch& d, int nx, int nz, double bump_thickness) {
+  ChannelSpec spec;
+  spec.nx = nx;
+  spec.nz = nz;
+  spec.bump_thickness = bump_thickness;
+  write_mesh_file(d.f("mesh.h5"), make_channel(spec));
+  return base_options(d.f("mesh.h5"), d.f("run"));
 }
 
 }  // namespace del::flowrun::test

@@ -61,13 +61,8 @@ BOOST_AUTO_TEST_CASE(restart_continues_bit_for_bit) {
 
 BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
   Scratch d("blowup");
-  ChannelSpec spec;
-  spec.nx = 12;
-  spec.nz = 4;
-  spec.bump_thickness = 0.1;
-  write_mesh_file(d.f("mesh.h5"), make_channel(spec));
+  FlowRunOptions o = channel_run(d, 12, 4, 0.1);
   const Log log("test", true);
-  FlowRunOptions o = base_options(d.f("mesh.h5"), d.f("run"));
   o.mach = 0.8;
   o.max_steps = 200;
   o.dt = 1e-3;  // about four times the stable step of this mesh (dx = 0.125 m in x, dz = 0.25 m; |u| + a = 612 m/s): must blow up
@@ -97,13 +92,8 @@ BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
 
 BOOST_AUTO_TEST_CASE(a_duration_ends_exactly_on_time) {
   Scratch d("duration");
-  ChannelSpec spec;
-  spec.nx = 8;
-  spec.nz = 2;
-  spec.bump_thickness = 0.05;
-  write_mesh_file(d.f("mesh.h5"), make_channel(spec));
+  FlowRunOptions o = channel_run(d, 8, 2, 0.05);
   const Log log("test", true);
-  FlowRunOptions o = base_options(d.f("mesh.h5"), d.f("run"));
   o.max_steps = 0;
   o.duration = 3.7e-3;  // s; the stable step here is ~4e-4 s, so ~10 steps with a shortened last one
   const FlowRunSummary s = run_flow_case(o, test_provenance(), log);

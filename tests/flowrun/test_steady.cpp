@@ -66,13 +66,8 @@ BOOST_AUTO_TEST_CASE(symmetric_body_at_zero_incidence_has_zero_lift) {
 
 BOOST_AUTO_TEST_CASE(steady_run_reaches_the_requested_residual_drop) {
   Scratch d("steady");
-  ChannelSpec spec;
-  spec.nx = 24;
-  spec.nz = 6;
-  spec.bump_thickness = 0.05;
-  write_mesh_file(d.f("mesh.h5"), make_channel(spec));
+  FlowRunOptions o = channel_run(d, 24, 6, 0.05);
   const Log log("test", true);
-  FlowRunOptions o = base_options(d.f("mesh.h5"), d.f("run"));
   o.steady = true;
   o.mach = 0.5;
   o.max_steps = 4000;

@@ -5,6 +5,8 @@
 #include <random>
 #include <vector>
 
+#include "tests/support/kuhn_tets.hpp"
+
 namespace del::fluid::test {
 
 BoxMesh make_box(int nx, int ny, int nz, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -22,23 +24,7 @@ BoxMesh make_box(int nx, int ny, int nz, const Eigen::Vector3d& lo, const Eigen:
         m.x(v, 1) = lo.y() + (hi.y() - lo.y()) * j / ny;
         m.x(v, 2) = lo.z() + (hi.z() - lo.z()) * k / nz;
       }
-  // Six tets per cube: one per path 000 -> 111 through the cube's corners (axis permutations).
-  static constexpr std::array<std::array<int, 3>, 6> perms = {
-      {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
-  m.tet.resize(static_cast<Eigen::Index>(6) * nx * ny * nz, 4);
-  Eigen::Index t = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          m.tet(t, 0) = m.node(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[p[static_cast<std::size_t>(s)]];
-            m.tet(t, s + 1) = m.node(c[0], c[1], c[2]);
-          }
-          ++t;
-        }
+  m.tet = test_support::kuhn_tets(nx, ny, nz, [&m](int i, int j, int k) { return m.node(i, j, k); });
   // Boundary quads split along the diagonal from their lowest to their highest corner, which is
   // the diagonal the Kuhn split puts there.
   std::vector<std::array<Index, 3>> tris;

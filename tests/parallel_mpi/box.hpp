@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "libdel/core/arrays.hpp"
+#include "tests/support/kuhn_tets.hpp"
 
 namespace del::test {
 
@@ -46,21 +47,7 @@ inline Box make_box(int nx, int ny, int nz, double lx, double ly, double lz, dou
           b.x(b.node(i, j, k), d) = h[d] * (ijk[d] + (interior ? offset : 0.0));
         }
       }
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  b.tet.resize(static_cast<Eigen::Index>(6) * nx * ny * nz, 4);
-  Eigen::Index t = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          b.tet(t, 0) = b.node(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[p[s]];
-            b.tet(t, s + 1) = b.node(c[0], c[1], c[2]);
-          }
-          ++t;
-        }
+  b.tet = test_support::kuhn_tets(nx, ny, nz, [&b](int i, int j, int k) { return b.node(i, j, k); });
   std::vector<std::array<Index, 3>> tri;
   auto quad = [&](Index a, Index bb, Index c, Index d, int side) {
     tri.push_back({a, bb, c});
