@@ -120,6 +120,8 @@ int main(int argc, char** argv) {
   app.add_option("--status-seconds", co.status_seconds, "Wall seconds between updates of status.json")->capture_default_str()->group(cg);
   app.add_option("--snapshots-per-cycle", co.snapshots_per_cycle, "Flow snapshots per first-bending cycle (0: none)")->capture_default_str()->group(cg);
   app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per mesh move")->capture_default_str()->group(cg);
+  app.add_option("--spring-exponent", co.spring_exponent, "Mesh motion: edge stiffness 1/L^p (Batina 1990: 1); 2 keeps the small cells "
+                 "at the wing more rigid, for large wing motions")->capture_default_str()->group(cg);
   app.add_option("--mesh-update", mesh_update, "Mesh motion: 'stage' (every Runge-Kutta stage, METHOD.md 7) or 'step' (once per step: "
                  "midpoint mesh for every stage, interpolated masses; two geometries and one spring move per step instead of five "
                  "and four; docs/coupled-run.md)")->capture_default_str()->group(cg);

@@ -26,6 +26,8 @@ void check_options(const CoupledRunOptions& o, const solver::StructureRunOptions
   DEL_REQUIRE(o.spring_sweeps >= 1 && o.spring_sweeps <= 1000, "--spring-sweeps " << o.spring_sweeps << " must be in 1..1000");
   DEL_REQUIRE(finite(o.spring_tolerance) && o.spring_tolerance >= 0 && o.spring_tolerance < 1,
               "--spring-tolerance " << o.spring_tolerance << " must be in [0, 1)");
+  DEL_REQUIRE(finite(o.spring_exponent) && o.spring_exponent >= 0.5 && o.spring_exponent <= 4,
+              "--spring-exponent " << o.spring_exponent << " must be in [0.5, 4]");
   DEL_REQUIRE(finite(o.steady_drop) && o.steady_drop > 0 && o.steady_drop < 1, "--steady-drop " << o.steady_drop << " must be in (0, 1)");
   DEL_REQUIRE(o.steady_max_steps >= 1, "--steady-max-steps " << o.steady_max_steps << " must be >= 1");
   DEL_REQUIRE(finite(so.kick_velocity) && so.kick_velocity >= 0 && so.kick_velocity <= 100,
@@ -75,6 +77,7 @@ std::string fingerprint(const CoupledInputs& in, const CoupledRunOptions& o, con
      << in.conditions.to_toml();
   // Appended only for the per-step mode, so that stage-mode run folders of earlier versions resume.
   if (o.mesh_update == MeshUpdate::step) os << "mesh_update step\n";
+  if (o.spring_exponent != 1) os << "spring_exponent " << o.spring_exponent << "\n";
   return os.str();
 }
 

@@ -42,6 +42,8 @@ struct CoupledRunOptions {
   // Mesh motion (libdel/motion).
   int spring_sweeps = 3;            ///< Gauss-Seidel sweeps per mesh move (with the predictor)
   double spring_tolerance = 0;      ///< > 0: sweep to this relative tolerance instead
+  double spring_exponent = 1;       ///< edge stiffness k = 1 / L^p (Batina: p = 1); p > 1 stiffens the
+                                    ///< small cells at the wing so they follow it more rigidly
   MeshUpdate mesh_update = MeshUpdate::step;  ///< when the mesh moves (see MeshUpdate)
 
   // Steady start-up (when no --start-flow): local time steps to this drop, at most this many steps.

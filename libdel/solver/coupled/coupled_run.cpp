@@ -136,6 +136,7 @@ CoupledRunSummary run_coupled(const CoupledRunOptions& o, const flowrun::FlowRun
     motion::SpringOptions sp;
     sp.sweeps = o.spring_sweeps;
     sp.tolerance = o.spring_tolerance;
+    sp.stiffness_exponent = o.spring_exponent;
     mesh_motion.emplace(in.mesh.x, flow.topology().edge, in.mesh.tets, roles, sp);
     parts = {&plate_mesh, &*dyn, &*wing, &*mesh_motion};
     std::ostringstream os;
