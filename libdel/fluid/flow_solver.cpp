@@ -106,14 +106,17 @@ void FlowSolver::begin_step(State& w) {
   w0_ = w;
   if (moving_) {
     Scope t(timings.mass);
-    if (opt_.lumped_mass) {
-      mw0_.resize(n_vars, w.cols());
-      const auto& m0 = mass_start().mass_lumped;
-      for (Index i = 0; i < topo_.n_nodes; ++i) mw0_.col(i) = m0[static_cast<std::size_t>(i)] * w0_.col(i);
-    } else {
-      mass_product(topo_, mass_start(), w0_, mw0_);
-    }
+    apply_mass(mass_start(), w0_, mw0_);
   }
+}
+
+void FlowSolver::apply_mass(const EdgeGeometry& m, const State& x, State& y) const {
+  if (!opt_.lumped_mass) {
+    mass_product(topo_, m, x, y);
+    return;
+  }
+  y.resize(n_vars, x.cols());
+  for (Index i = 0; i < topo_.n_nodes; ++i) y.col(i) = m.mass_lumped[static_cast<std::size_t>(i)] * x.col(i);
 }
 
 void FlowSolver::stage_residual(int k, State& w) {
@@ -201,28 +204,17 @@ void FlowSolver::stage_update(int k, State& w, double dt) {
     if (!moving_) {  // M(k) = M(0): solve M dW' = R, W = W(0) - a dW'
       solve_mass_and_update(r_, -a, w);
     } else {  // M(k) dW = (M(0) - M(k)) W(0) - a R
-      const EdgeGeometry& mk = mass_stage();
-      rhs_.resize(n_vars, topo_.n_nodes);
       if (per_step_) {
         // M(0) - M(k) = alpha_k (M[n] - M_end): the product (M[n] - M_end) W(0) once per step.
         const double ak = rk_alpha[static_cast<std::size_t>(k - 1)];
         mass_k_.interpolate_mass(mass_n_, mass_e_, ak);
         if (k == 1) {
-          if (opt_.lumped_mass) {
-            dmw0_.resize(n_vars, topo_.n_nodes);
-            for (Index i = 0; i < topo_.n_nodes; ++i)
-              dmw0_.col(i) = mw0_.col(i) - mass_e_.mass_lumped[static_cast<std::size_t>(i)] * w0_.col(i);
-          } else {
-            mass_product(topo_, mass_e_, w0_, tmp_);
-            dmw0_ = mw0_ - tmp_;
-          }
+          apply_mass(mass_e_, w0_, tmp_);
+          dmw0_ = mw0_ - tmp_;
         }
         rhs_ = ak * dmw0_ - a * r_;
-      } else if (opt_.lumped_mass) {
-        for (Index i = 0; i < topo_.n_nodes; ++i)
-          rhs_.col(i) = mw0_.col(i) - mk.mass_lumped[static_cast<std::size_t>(i)] * w0_.col(i) - a * r_.col(i);
       } else {
-        mass_product(topo_, mk, w0_, tmp_);
+        apply_mass(mass_stage(), w0_, tmp_);
         rhs_ = mw0_ - tmp_ - a * r_;
       }
       solve_mass_and_update(rhs_, 1.0, w);

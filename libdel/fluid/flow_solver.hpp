@@ -106,6 +106,8 @@ class FlowSolver {
   void constrain_walls(State& w);
   /// Solves M x = rhs approximately (Jacobi sweeps; exactly ML x = rhs when lumped) and writes
   /// w = w0_ + scale * x.
+  /// y = M x with the mass entries of m: consistent, or lumped when `lumped_mass`.
+  void apply_mass(const EdgeGeometry& m, const State& x, State& y) const;
   void solve_mass_and_update(const State& rhs, double scale, State& w);
   [[nodiscard]] const double* mesh_velocity() const { return moving_ ? u_mesh_.data() : nullptr; }
   /// The mass of the step's start (M(0)) and of the current stage: the geometry's own, or in

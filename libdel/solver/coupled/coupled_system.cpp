@@ -81,6 +81,14 @@ double CoupledSystem::stable_time_step(double plate_dt) {
 // mesh velocity to O(dt^3) whatever error the spring sweeps left in x[n+1], so a uniform flow
 // stays uniform to second order (with the spring error in the stage velocities it fell to first
 // order, measured). Stage 5 takes x[n+1] with the motion's velocity there.
+void CoupledSystem::finish_step(double t0, double dt, double power0) {
+  time_ = t0 + dt;
+  s_.time = time_;
+  ++step_;
+  e_.kinetic = parts_.dynamics->kinetic_energy(s_.v);
+  e_.air_work += 0.5 * dt * (power0 + e_.air_power);  // trapezoid rule on the power at the step ends
+}
+
 void CoupledSystem::check_cells(const motion::VolumeReport& v, int stage, double t) {
   volumes_ = v;
   if (v.ok()) return;
@@ -182,11 +190,7 @@ void CoupledSystem::step(double dt) {
     }
     evaluate_forces(s_);
   }
-  time_ = t0 + dt;
-  s_.time = time_;
-  ++step_;
-  e_.kinetic = dyn.kinetic_energy(s_.v);
-  e_.air_work += 0.5 * dt * (power0 + e_.air_power);
+  finish_step(t0, dt, power0);
 }
 
 // The step with one mesh move (MeshUpdate::step; docs/coupled-run.md). The end mesh is placed
@@ -245,11 +249,7 @@ void CoupledSystem::step_moving_once(double dt) {
     flow_.end_step_mesh(x_end_, u_end_);
   }
   x_ = x_end_;
-  time_ = t0 + dt;
-  s_.time = time_;
-  ++step_;
-  e_.kinetic = dyn.kinetic_energy(s_.v);
-  e_.air_work += 0.5 * dt * (power0 + e_.air_power);
+  finish_step(t0, dt, power0);
 }
 
 }  // namespace del::coupled

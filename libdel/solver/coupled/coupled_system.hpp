@@ -95,6 +95,8 @@ class CoupledSystem {
   void evaluate_forces(const corotational::PlateState& s);
   /// The coupled step with the mesh moved once (MeshUpdate::step).
   void step_moving_once(double dt);
+  /// Step-end bookkeeping of a moving step from t0: time, count, kinetic energy, work of the air.
+  void finish_step(double t0, double dt, double power0);
   /// Throws the exit-1 error of an inverted cell (v not ok); records v as the last check.
   void check_cells(const motion::VolumeReport& v, int stage, double t);
 
