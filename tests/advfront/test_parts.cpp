@@ -1,13 +1,16 @@
 // The parts of the mesher checked on their own against numbers worked out by hand or by brute
-// force: the ball octree (with removals that collapse emptied subtrees), edge removal on the
-// ring of a bipyramid, and the smoothing of a node inside a symmetric star.
+// force: the ball octree (with removals that merge thinned subtrees), the face key map against
+// std::unordered_map, edge removal on the ring of a bipyramid, and the smoothing of a node
+// inside a symmetric star.
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 #include "libdel/mesh/advfront/cell_set.hpp"
+#include "libdel/mesh/advfront/key_map.hpp"
 #include "libdel/mesh/advfront/octree.hpp"
 #include "libdel/mesh/advfront/smooth.hpp"
 #include "libdel/mesh/advfront/swaps.hpp"
@@ -81,6 +84,36 @@ BOOST_AUTO_TEST_CASE(octree_queries_match_brute_force) {
       in[i] = 1;
     }
   check(200);
+}
+
+BOOST_AUTO_TEST_CASE(key_map_matches_unordered_map) {
+  // Random emplace / erase / find on a small key range (many collisions, many erased slots,
+  // several rehashes), every answer compared with std::unordered_map.
+  std::mt19937_64 rng(11);
+  KeyMap map;
+  std::unordered_map<std::uint64_t, int> ref;
+  for (int step = 0; step < 200000; ++step) {
+    // Keys spread like face keys (three 21-bit fields), drawn from a pool of 5000.
+    const std::uint64_t k = rng() % 5000;
+    const std::uint64_t key = (k << 42) | ((k * 7) << 21) | (k * 13 % 2097152);
+    switch (rng() % 3) {
+      case 0: {
+        const int v = static_cast<int>(rng() % 1000000);
+        const auto [it, fresh] = ref.emplace(key, v);
+        BOOST_REQUIRE_EQUAL(map.emplace(key, v), fresh ? -1 : it->second);
+        break;
+      }
+      case 1:
+        ref.erase(key);
+        map.erase(key);
+        break;
+      default: {
+        const auto it = ref.find(key);
+        BOOST_REQUIRE_EQUAL(map.find(key), it == ref.end() ? -1 : it->second);
+      }
+    }
+    BOOST_REQUIRE_EQUAL(map.size(), ref.size());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(edge_removal_of_a_tall_triangular_bipyramid) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <queue>
 #include <sstream>
 #include <tuple>
@@ -11,6 +12,7 @@
 #include <unordered_set>
 
 #include "libdel/core/error.hpp"
+#include "libdel/mesh/advfront/key_map.hpp"
 #include "libdel/mesh/advfront/octree.hpp"
 #include "libdel/mesh/advfront/predicates.hpp"
 #include "libdel/mesh/advfront/star_fill.hpp"
@@ -74,12 +76,15 @@ struct Face {
   Vec3 centre = Vec3::Zero();  // bounding ball, as stored in the face octree
   double radius = 0;
   double size = -1;            // background size at the centroid, once asked (a face is tried ~1.3 times)
+  double size_bound = std::numeric_limits<double>::infinity();  // an upper bound on it, from the face it grew from
+  unsigned gen = 0;            // times this id was used: queue entries of an earlier face are stale
 };
 
 struct QueueEntry {
   int level;
   double area;
   int id;
+  unsigned gen;
   bool operator>(const QueueEntry& o) const { return std::tie(level, area, id) > std::tie(o.level, o.area, o.id); }
 };
 
@@ -156,13 +161,19 @@ class Mesher {
  private:
   // The advancing front proper: faces from the queue, smallest first, until it is empty.
   void advance() {
+    // Face ids are used again only here: fill_pockets() relies on new faces being appended.
+    recycle_ = true;
+    advance_queue();
+    recycle_ = false;
+  }
+  void advance_queue() {
     while (!queue_.empty()) {
       const QueueEntry e = queue_.top();
       queue_.pop();
       Face& f = faces_[e.id];
-      if (!f.alive || f.level != e.level) continue;  // stale entry
+      if (!f.alive || f.level != e.level || f.gen != e.gen) continue;  // stale entry
       ++attempts_;
-      DEL_CHECK(attempts_ < 40 * static_cast<long>(faces_.size()) + 1000000,
+      DEL_CHECK(attempts_ < 40 * faces_made_ + 1000000,
                 "advancing front made no progress after " << attempts_ << " face attempts");
       if (try_face(e.id)) continue;
       // The first relaxation is tried at once (a face a little squeezed is common); further
@@ -200,23 +211,37 @@ class Mesher {
   void push(int id) {
     const Tri& v = faces_[id].v;
     const double area = 0.5 * (x_[v[1]] - x_[v[0]]).cross(x_[v[2]] - x_[v[0]]).norm();
-    queue_.push({faces_[id].level, area, id});
+    queue_.push({faces_[id].level, area, id, faces_[id].gen});
   }
 
-  void new_face(const Tri& v) {
-    const int id = static_cast<int>(faces_.size());
+  int new_face(const Tri& v) {
     const Vec3 c = (x_[v[0]] + x_[v[1]] + x_[v[2]]) / 3.0;
     double r = 0;
     for (int k = 0; k < 3; ++k) {
       r = std::max(r, (x_[v[k]] - c).norm());
       if (node_faces_[v[k]].empty()) node_tree_.insert(v[k], x_[v[k]], 0.0);
-      node_faces_[v[k]].push_back(id);
     }
     r = r * (1 + 1e-9) + 1e-300;
-    faces_.push_back({v, 0, true, c, r});
+    // While the front advances, the ids of closed faces are used again: the live front then
+    // stays in a small part of faces_ (the history is a million faces on production meshes,
+    // the front a few per cent of it), which keeps the checks' reads in cache.
+    int id;
+    if (recycle_ && !free_faces_.empty()) {
+      id = free_faces_.back();
+      free_faces_.pop_back();
+      const unsigned gen = faces_[id].gen + 1;
+      faces_[id] = {v, 0, true, c, r};
+      faces_[id].gen = gen;
+    } else {
+      id = static_cast<int>(faces_.size());
+      faces_.push_back({v, 0, true, c, r});
+    }
+    ++faces_made_;
+    for (int k = 0; k < 3; ++k) node_faces_[v[k]].push_back(id);
     face_of_.emplace(face_key(v[0], v[1], v[2]), id);
     face_tree_.insert(id, c, r);
     push(id);
+    return id;
   }
 
   void remove_face(int id) {
@@ -229,17 +254,25 @@ class Mesher {
       nf.erase(std::find(nf.begin(), nf.end(), id));
       if (nf.empty()) node_tree_.remove(f.v[k]);
     }
+    free_faces_.push_back(id);
   }
 
   int find_face(int a, int b, int c) const {
-    auto it = face_of_.find(face_key(a, b, c));
-    return it == face_of_.end() ? -1 : it->second;
+    return face_of_.find(face_key(a, b, c));
   }
 
-  void add_tet(const Tet& t) {
+  /// Adds a tet; `from` is the front face it was built on (or -1), whose background size
+  /// bounds the sizes of the new faces (h is g-Lipschitz).
+  void add_tet(const Tet& t, int from = -1) {
 #ifdef ADVFRONT_PARANOID
     check_front_near(t);
 #endif
+    double from_size = -1;
+    Vec3 from_centre = Vec3::Zero();
+    if (from >= 0 && faces_[from].size >= 0) {
+      from_size = faces_[from].size;
+      from_centre = faces_[from].centre;
+    }
     const int id = static_cast<int>(tets_.size());
     tets_.push_back(t);
     alive_tet_.push_back(1);
@@ -247,10 +280,16 @@ class Mesher {
     for (const auto& lf : kOutFace) {
       const int a = t[lf[0]], b = t[lf[1]], c = t[lf[2]];
       const int f = find_face(a, b, c);
-      if (f >= 0)
+      if (f >= 0) {
         remove_face(f);  // the face closes: meshed on both sides now
-      else
-        new_face({a, b, c});  // outward of the new tet = into the unmeshed region
+      } else {
+        const int g = new_face({a, b, c});  // outward of the new tet = into the unmeshed region
+        if (from_size >= 0) {
+          // Widened a little: a bound rounded below the exact minimum would change the value.
+          Face& nf = faces_[g];
+          nf.size_bound = (from_size + size_.growth() * (nf.centre - from_centre).norm()) * (1 + 1e-9);
+        }
+      }
     }
   }
 
@@ -272,18 +311,31 @@ class Mesher {
     ++tets_removed_;
   }
 
+  // The outward face planes of a tet, for the separating-plane filter below (computed once per
+  // candidate, used for every front face near it).
+  struct TetPlanes {
+    Vec3 a[4], n[4];
+    int v[4][3];
+  };
+  TetPlanes planes_of(const Tet& t) const {
+    TetPlanes p;
+    for (int f = 0; f < 4; ++f) {
+      for (int k = 0; k < 3; ++k) p.v[f][k] = t[kOutFace[f][k]];
+      p.a[f] = x_[p.v[f][0]];
+      p.n[f] = (x_[p.v[f][1]] - p.a[f]).cross(x_[p.v[f][2]] - p.a[f]);
+    }
+    return p;
+  }
   // Cheap separating-plane filter: is triangle g strictly outside one face plane of the tet
   // (vertices shared with that face count as on it)? Then the exact tests cannot find a conflict.
   // The margin dwarfs the rounding error of the double determinants.
-  bool separated(const Tet& t, const Tri& g, double eps) const {
-    for (const auto& lf : kOutFace) {
-      const Vec3& a = x_[t[lf[0]]];
-      const Vec3 n = (x_[t[lf[1]]] - a).cross(x_[t[lf[2]]] - a);
+  bool separated(const TetPlanes& p, const Tri& g, double eps) const {
+    for (int f = 0; f < 4; ++f) {
       bool all_out = true;
       for (int k = 0; k < 3 && all_out; ++k) {
         const int v = g[k];
-        if (v == t[lf[0]] || v == t[lf[1]] || v == t[lf[2]]) continue;
-        all_out = n.dot(x_[v] - a) > eps;
+        if (v == p.v[f][0] || v == p.v[f][1] || v == p.v[f][2]) continue;
+        all_out = p.n[f].dot(x_[v] - p.a[f]) > eps;
       }
       if (all_out) return true;
     }
@@ -324,10 +376,18 @@ class Mesher {
     Vec3 hi = x_[a].cwiseMax(x_[b]).cwiseMax(x_[c]).cwiseMax(x_[d]);
     const double L = (hi - lo).maxCoeff();
     const double eps = 1e-10 * L * L * L;
-    // A new point also looks for faces and nodes within its clearance.
-    const Vec3 pad = Vec3::Constant(new_point ? kLevelClearance[level] * h : 1e-9 * L);
+    // A new point also looks for faces and nodes within its clearance: the query box is the
+    // tet's box joined with the cube of that clearance around the point (not the tet's box
+    // widened by it all round, three times the volume for the same answers).
+    const Vec3 pad = Vec3::Constant(1e-9 * L);
+    if (new_point) {
+      const Vec3 cl = Vec3::Constant(kLevelClearance[level] * h);
+      lo = lo.cwiseMin(x_[d] - cl);
+      hi = hi.cwiseMax(x_[d] + cl);
+    }
     const int new_face_v[3][3] = {{a, b, d}, {b, c, d}, {c, a, d}};
     const std::uint64_t new_key[3] = {face_key(a, b, d), face_key(b, c, d), face_key(c, a, d)};
+    const TetPlanes planes = planes_of(t);
     // Conflict of the tet with front face g: the reason (as reject()), or -1.
     auto conflict = [&](int g) -> int {
       const Tri& gv = faces_[g].v;
@@ -349,7 +409,7 @@ class Mesher {
         const Vec3 q = closest_point_on_triangle(x_[d], x_[gv[0]], x_[gv[1]], x_[gv[2]]);
         if ((q - x_[d]).squaredNorm() < clear2) return 2;
       }
-      if (separated(t, gv, eps)) return -1;
+      if (separated(planes, gv, eps)) return -1;
       for (int k = 0; k < 3; ++k)
         if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x_)) return 3;
       for (int k = 0; k < 3; ++k)
@@ -412,7 +472,7 @@ class Mesher {
     int perturb = 0;
     for (const auto& site : sites_)
       if ((site.centre - m).squaredNorm() < site.reach * site.reach) perturb = std::max(perturb, site.count + 1);
-    if (faces_[fid].size < 0) faces_[fid].size = size_(m);
+    if (faces_[fid].size < 0) faces_[fid].size = size_(m, faces_[fid].size_bound);
     const double h = std::clamp(faces_[fid].size, 0.6 * e, 1.4 * e);
     const double r2 = ((A - m).squaredNorm() + (B - m).squaredNorm() + (C - m).squaredNorm()) / 3.0;
     const double height = std::sqrt(std::max(h * h - r2, 0.15 * h * h));
@@ -471,7 +531,7 @@ class Mesher {
       if (c.node >= 0) {
         const Tet t{v[0], v[1], v[2], c.node};
         if (valid(fid, t, false, h, level)) {
-          add_tet(t);
+          add_tet(t, fid);
           return true;
         }
       } else {
@@ -482,7 +542,7 @@ class Mesher {
         x_.pop_back();
         if (ok) {
           const int id = add_node(c.p);
-          add_tet({v[0], v[1], v[2], id});
+          add_tet({v[0], v[1], v[2], id}, fid);
           return true;
         }
       }
@@ -492,6 +552,7 @@ class Mesher {
 
   void recover(int fid) {
     const Tri v = faces_[fid].v;
+    const unsigned gen = faces_[fid].gen;
     const Vec3 m = (x_[v[0]] + x_[v[1]] + x_[v[2]]) / 3.0;
     const double e = ((x_[v[1]] - x_[v[0]]).norm() + (x_[v[2]] - x_[v[1]]).norm() + (x_[v[0]] - x_[v[2]]).norm()) / 3.0;
     const double h = std::max(e, std::min(size_(m), 2 * e));
@@ -541,7 +602,7 @@ class Mesher {
         faces_[g].level = 0;
         push(g);
       }
-    if (faces_[fid].alive) {
+    if (faces_[fid].alive && faces_[fid].gen == gen) {
       faces_[fid].level = 0;
       push(fid);
     }
@@ -842,7 +903,10 @@ class Mesher {
   std::vector<Tet> tets_;
   std::vector<char> alive_tet_;
   std::vector<Face> faces_;
-  std::unordered_map<std::uint64_t, int> face_of_;
+  std::vector<int> free_faces_;  // ids of closed faces, for new_face() while recycle_
+  bool recycle_ = false;
+  long faces_made_ = 0;
+  KeyMap face_of_;  // front faces by face_key
   std::unordered_set<std::uint64_t> boundary_face_;  // keys of the input triangles
   BallOctree face_tree_, node_tree_, all_tree_;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;

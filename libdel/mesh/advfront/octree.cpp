@@ -1,6 +1,8 @@
 #include "libdel/mesh/advfront/octree.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace del::advfront {
 
@@ -19,8 +21,11 @@ void BallOctree::sync(int k) {
   const Node& n = nodes_[k];
   Reach& r = reach_[k];
   for (int a = 0; a < 3; ++a) {
-    r.lo[a] = n.box.lo[a] - n.max_r;
-    r.hi[a] = n.box.hi[a] + n.max_r;
+    const double lo = n.box.lo[a] - n.max_r, hi = n.box.hi[a] + n.max_r;
+    r.lo[a] = static_cast<float>(lo);
+    if (r.lo[a] > lo) r.lo[a] = std::nextafter(r.lo[a], -std::numeric_limits<float>::infinity());
+    r.hi[a] = static_cast<float>(hi);
+    if (r.hi[a] < hi) r.hi[a] = std::nextafter(r.hi[a], std::numeric_limits<float>::infinity());
   }
   r.first_child = n.first_child;
 }
@@ -29,12 +34,8 @@ void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
   if (id >= static_cast<int>(slot_.size())) {
     const std::size_t n = std::max<std::size_t>(id + 1, slot_.size() * 3 / 2);
     slot_.resize(n, -1);
-    centre_.resize(n);
-    radius_.resize(n, 0.0);
   }
   if (slot_[id] >= 0) remove(id);
-  centre_[id] = centre;
-  radius_[id] = radius;
   // Walk down updating the subtree radius bound.
   int k = 0;
   for (;;) {
@@ -48,7 +49,7 @@ void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
                     (centre.z() > mid.z() ? 4 : 0);
     k = nodes_[k].first_child + oct;
   }
-  nodes_[k].items.push_back(id);
+  nodes_[k].items.push_back({{centre.x(), centre.y(), centre.z()}, radius, id});
   slot_[id] = k;
   ++count_;
   if (static_cast<int>(nodes_[k].items.size()) > bucket_ && nodes_[k].depth < max_depth_) split(k);
@@ -76,15 +77,14 @@ void BallOctree::split(int k) {
     nodes_[first + oct] = std::move(c);
   }
   nodes_[k].first_child = first;
-  std::vector<int> items = std::move(nodes_[k].items);
-  nodes_[k].items.clear();
-  for (int id : items) {
-    const Eigen::Vector3d& c = centre_[id];
-    const int oct = (c.x() > mid.x() ? 1 : 0) | (c.y() > mid.y() ? 2 : 0) | (c.z() > mid.z() ? 4 : 0);
+  std::vector<Item> items = std::move(nodes_[k].items);
+  nodes_[k].items = {};
+  for (const Item& it : items) {
+    const int oct = (it.c[0] > mid.x() ? 1 : 0) | (it.c[1] > mid.y() ? 2 : 0) | (it.c[2] > mid.z() ? 4 : 0);
     Node& child = nodes_[first + oct];
-    child.items.push_back(id);
-    child.max_r = std::max(child.max_r, radius_[id]);
-    slot_[id] = first + oct;
+    child.items.push_back(it);
+    child.max_r = std::max(child.max_r, it.r);
+    slot_[it.id] = first + oct;
   }
   sync(k);
   for (int oct = 0; oct < 8; ++oct) sync(first + oct);
@@ -93,33 +93,52 @@ void BallOctree::split(int k) {
 void BallOctree::remove(int id) {
   if (!contains(id)) return;
   auto& items = nodes_[slot_[id]].items;
-  auto it = std::find(items.begin(), items.end(), id);
+  auto it = std::find_if(items.begin(), items.end(), [id](const Item& i) { return i.id == id; });
+  const double radius = it->r;
   // Keep the order of the others (determinism does not need it, but it keeps queries stable).
   items.erase(it);
   const int leaf = slot_[id];
   slot_[id] = -1;
   --count_;
-  if (radius_[id] >= nodes_[leaf].max_r) {
+  if (radius >= nodes_[leaf].max_r) {
     // The leaf's bound was this ball: tighten it to the balls left (its ancestors keep theirs
-    // until they collapse).
+    // until they collapse; tightening them too was measured no faster).
     double r = 0;
-    for (int other : items) r = std::max(r, radius_[other]);
+    for (const Item& other : items) r = std::max(r, other.r);
     nodes_[leaf].max_r = r;
     sync(leaf);
   }
-  if (items.empty() && nodes_[leaf].parent >= 0) collapse(nodes_[leaf].parent);
+  if (nodes_[leaf].parent >= 0) collapse(nodes_[leaf].parent);
 }
 
 void BallOctree::collapse(int k) {
+  // Merge the children back into `k` when they are leaves holding together at most half a
+  // bucket (half, so that an insert or two does not split it again at once). Waiting for them
+  // to be empty left the wake of the front full of leaves with one or two balls, and the
+  // queries walked them all.
   while (k >= 0) {
     Node& n = nodes_[k];
+    std::size_t total = 0;
     for (int c = 0; c < 8; ++c) {
       const Node& child = nodes_[n.first_child + c];
-      if (child.first_child >= 0 || !child.items.empty()) return;
+      if (child.first_child >= 0) return;
+      total += child.items.size();
     }
-    free_blocks_.push_back(n.first_child);
+    if (2 * total > static_cast<std::size_t>(bucket_)) return;
+    const int first = n.first_child;
+    n.items.clear();
+    n.max_r = 0;
+    for (int c = 0; c < 8; ++c) {
+      Node& child = nodes_[first + c];
+      for (const Item& it : child.items) {
+        n.items.push_back(it);
+        n.max_r = std::max(n.max_r, it.r);
+        slot_[it.id] = k;
+      }
+      child.items = {};
+    }
+    free_blocks_.push_back(first);
     n.first_child = -1;
-    n.max_r = 0;  // nothing is stored below any more
     sync(k);
     k = n.parent;
   }
@@ -140,16 +159,14 @@ void BallOctree::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std
       for (int c = 7; c >= 0; --c) stack[top++] = r.first_child + c;
       continue;
     }
-    const Node& n = nodes_[k];
-    for (int id : n.items) {
-      const Eigen::Vector3d& c = centre_[id];
+    for (const Item& it : nodes_[k].items) {
       // squared distance from the centre to the box
       double d2 = 0;
       for (int a = 0; a < 3; ++a) {
-        const double v = c[a] < lo[a] ? lo[a] - c[a] : (c[a] > hi[a] ? c[a] - hi[a] : 0.0);
+        const double v = it.c[a] < lo[a] ? lo[a] - it.c[a] : (it.c[a] > hi[a] ? it.c[a] - hi[a] : 0.0);
         d2 += v * v;
       }
-      if (d2 <= radius_[id] * radius_[id]) out.push_back(id);
+      if (d2 <= it.r * it.r) out.push_back(it.id);
     }
   }
 }

@@ -82,8 +82,8 @@ void SizeField::search(int k, const Eigen::Vector3d& x, double& best) const {
   }
 }
 
-double SizeField::operator()(const Eigen::Vector3d& x) const {
-  double best = h_max_;
+double SizeField::operator()(const Eigen::Vector3d& x, double upper) const {
+  double best = std::min(h_max_, upper);
   search(0, x, best);
   return best;
 }

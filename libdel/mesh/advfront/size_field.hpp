@@ -16,7 +16,10 @@ class SizeField {
  public:
   /// `points` n x 3 and `sizes` n; growth g > 0; h_max caps the field.
   SizeField(std::vector<Eigen::Vector3d> points, std::vector<double> sizes, double growth, double h_max);
-  [[nodiscard]] double operator()(const Eigen::Vector3d& x) const;
+  [[nodiscard]] double operator()(const Eigen::Vector3d& x) const { return (*this)(x, h_max_); }
+  /// The same value, given an upper bound on it (h(y) + g |x - y| for any y where h(y) is
+  /// known: h is Lipschitz with constant g), which prunes most of the search.
+  [[nodiscard]] double operator()(const Eigen::Vector3d& x, double upper) const;
   [[nodiscard]] double growth() const { return growth_; }
   [[nodiscard]] double h_max() const { return h_max_; }
   [[nodiscard]] double h_min() const { return h_min_; }

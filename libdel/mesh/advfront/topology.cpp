@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <numeric>
-#include <unordered_map>
 
 #include "libdel/core/error.hpp"
+#include "libdel/mesh/advfront/key_map.hpp"
 
 namespace del::advfront {
 namespace {
@@ -28,19 +28,18 @@ bool rotation_of(const std::array<int, 3>& f, int a, int b, int c) {
 Topology build_topology(const TetMesh& m, const std::vector<std::array<int, 3>>& tris, const std::vector<int>& tags) {
   Topology top;
   const int nt = static_cast<int>(m.tets.size());
-  std::unordered_map<std::uint64_t, int> face_of;
-  face_of.reserve(3 * nt);
+  KeyMap face_of(2 * static_cast<std::size_t>(nt) + 16);
   for (int t = 0; t < nt; ++t)
     for (const auto& lf : kOutFace) {
       const int a = m.tets[t][lf[0]], b = m.tets[t][lf[1]], c = m.tets[t][lf[2]];
-      auto [it, fresh] = face_of.emplace(key3(a, b, c), static_cast<int>(top.faces.size()));
-      if (fresh) {
+      const int found = face_of.emplace(key3(a, b, c), static_cast<int>(top.faces.size()));
+      if (found < 0) {
         top.faces.push_back({a, b, c});
         top.face_cells.push_back({t, -1});
       } else {
-        auto& fc = top.face_cells[it->second];
+        auto& fc = top.face_cells[found];
         DEL_CHECK(fc[1] < 0, "mesh contract: face " << a << " " << b << " " << c << " belongs to three cells");
-        DEL_CHECK(rotation_of(top.faces[it->second], a, c, b),
+        DEL_CHECK(rotation_of(top.faces[found], a, c, b),
                   "mesh contract: cells " << fc[0] << " and " << t << " overlap across face " << a << " " << b << " " << c);
         fc[1] = t;
       }
@@ -53,9 +52,8 @@ Topology build_topology(const TetMesh& m, const std::vector<std::array<int, 3>>&
   top.node_tags.assign(nn, 0);
   for (std::size_t i = 0; i < tris.size(); ++i) {
     const auto& f = tris[i];
-    auto it = face_of.find(key3(f[0], f[1], f[2]));
-    DEL_CHECK(it != face_of.end(), "mesh contract: boundary triangle " << i << " is not a face of the mesh");
-    const int fi = it->second;
+    const int fi = face_of.find(key3(f[0], f[1], f[2]));
+    DEL_CHECK(fi >= 0, "mesh contract: boundary triangle " << i << " is not a face of the mesh");
     DEL_CHECK(top.face_cells[fi][1] < 0 && rotation_of(top.faces[fi], f[0], f[1], f[2]),
               "mesh contract: boundary triangle " << i << " is not an outward boundary face of the mesh");
     top.boundary_faces.push_back(f);
