@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
   app.add_option("wing", input, "wing.h5 (del.wing/1): tunnel mode, or the wing of an --import");
   app.add_option("--surface", surface_path, "closed tagged surface (MEDIT .mesh or Gmsh 2.2 .msh) instead of a wing");
   app.add_option("-o,--output", output, "mesh file to write (mesh.h5)")->required();
-  app.add_option("--resolution", resolution, "named sizing: tiny (~1-2 k nodes), coarse (~8 k), production (~60 k)")
+  app.add_option("--resolution", resolution, "named sizing: tiny (~1.3 k nodes), coarse (~8 k), production (~60 k); in tunnel mode the growth "
+                 "rate is chosen for that node count on the given wing (surface mode: nominal growth 0.6, 0.55, 0.18)")
       ->check(CLI::IsMember({"tiny", "coarse", "production"}))
       ->capture_default_str();
   app.add_option("--growth", growth, "size growth rate away from the surface (size gained per unit distance; "
@@ -150,7 +151,10 @@ int main(int argc, char** argv) {
     Resolution res = resolution_named(resolution);
     // An explicit growth sizes the tunnel walls too, not only the volume (the walls used to
     // keep the named resolution's growth, so --growth changed the boundary only partly).
-    if (growth > 0) res.growth = growth;
+    if (growth > 0) {
+      res.growth = growth;
+      res.target_nodes = 0;  // an explicit growth is kept, not chosen for the node count
+    }
     mo.growth = res.growth;
     mo.debug_path = debug_path.empty() ? output + ".failure.vtk" : debug_path;
     std::filesystem::remove(mo.debug_path);
@@ -171,6 +175,7 @@ int main(int argc, char** argv) {
       TunnelSurface ts = tunnel_surface(*wing, to, res, h_max, ctx.log);
       s = std::move(ts.surface);
       mo.h_max = ts.h_max;
+      mo.growth = info.growth = ts.growth;
       keep = ts.n_wing_nodes;
       info.fixed_block = "wing";
     }

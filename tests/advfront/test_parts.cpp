@@ -1,7 +1,7 @@
 // The parts of the mesher checked on their own against numbers worked out by hand or by brute
 // force: the ball octree (with removals that merge thinned subtrees), the face key map against
-// std::unordered_map, edge removal on the ring of a bipyramid, and the smoothing of a node
-// inside a symmetric star.
+// std::unordered_map, the node estimate's inside test and integral against exact volumes, edge
+// removal on the ring of a bipyramid, and the smoothing of a node inside a symmetric star.
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -11,9 +11,12 @@
 
 #include "libdel/mesh/advfront/cell_set.hpp"
 #include "libdel/mesh/advfront/key_map.hpp"
+#include "libdel/mesh/advfront/node_estimate.hpp"
+#include "libdel/mesh/advfront/size_field.hpp"
 #include "libdel/mesh/advfront/octree.hpp"
 #include "libdel/mesh/advfront/smooth.hpp"
 #include "libdel/mesh/advfront/swaps.hpp"
+#include "fixtures.hpp"
 
 namespace {
 
@@ -114,6 +117,53 @@ BOOST_AUTO_TEST_CASE(key_map_matches_unordered_map) {
     }
     BOOST_REQUIRE_EQUAL(map.size(), ref.size());
   }
+}
+
+BOOST_AUTO_TEST_CASE(ray_parity_and_size_integral_of_a_sphere_in_a_box) {
+  // The closed surface of the box [-1, 1]^3 with a level-3 icosphere of radius 0.4 inside: the
+  // domain is the space between them.
+  const Surface s = fixtures::sphere_in_box(0.5, 3);
+  std::vector<Vec3> x(s.nodes.rows());
+  for (Eigen::Index i = 0; i < s.nodes.rows(); ++i) x[i] = s.nodes.row(i).transpose();
+  std::vector<std::array<int, 3>> t(s.tris.rows());
+  for (Eigen::Index i = 0; i < s.tris.rows(); ++i) t[i] = {s.tris(i, 0), s.tris(i, 1), s.tris(i, 2)};
+  const RayParity domain(x, t);
+  // Points clearly in the air, in the sphere (the icosphere's inradius is above 0.39), outside.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.99, 0.99);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    const double r = p.norm();
+    if (r > 0.38 && r < 0.41) continue;  // between the icosphere and its sphere
+    BOOST_REQUIRE_MESSAGE(domain.inside(p) == (r >= 0.41), "point " << p.transpose() << " at r = " << r);
+  }
+  BOOST_CHECK(!domain.inside(Vec3(1.5, 0, 0)));
+  BOOST_CHECK(!domain.inside(Vec3(0, -3, 0.2)));
+  // A constant size h (growth 1e-12): the integral of 1/h^3 is the domain volume / h^3, the
+  // cells at the sphere being counted by their centres (cells of side up to 2h: a shell of
+  // about a cell's width, so a few per cent at h = 0.025 and r = 0.4).
+  const double h = 0.025;
+  const SizeField size(x, std::vector<double>(x.size(), h), 1e-12, 1.0);
+  const Box3 box{Vec3::Constant(-1), Vec3::Constant(1)};
+  const double vol = 8.0 - 4.0 / 3.0 * M_PI * 0.4 * 0.4 * 0.4;
+  const double in = inverse_size_integral(size, box, -1, [&](const Vec3& p) { return domain.inside(p); });
+  BOOST_CHECK_CLOSE(in * h * h * h, vol, 1.0);
+  // All of the box, and a wall (flat along z): exactly volume / h^3 and area / h^2.
+  const double all = inverse_size_integral(size, box, -1, [](const Vec3&) { return true; });
+  BOOST_CHECK_CLOSE(all * h * h * h, 8.0, 1e-7);
+  const Box3 wall{Vec3(-1, -1, 1), Vec3(1, 1, 1)};
+  BOOST_CHECK_CLOSE(inverse_size_integral(size, wall, 2, [](const Vec3&) { return true; }) * h * h, 4.0, 1e-7);
+  // A graded field: h = h0 + g r about a point source; the integral of 1/(h0 + g r)^3 over the
+  // ball of radius R is 4 pi / g^3 (ln(1 + a) - a (3a + 2) / (2 (1 + a)^2)), a = gR/h0. At
+  // g = 0.2 (the production range) the midpoint rule on cells of up to 2h is within 5 %; it
+  // under-counts more as g grows (17 % at g = 0.5: 1/h^3 is convex), which the fit of
+  // volume_per_node() absorbs.
+  const double h0 = 0.01, g = 0.2;
+  const SizeField graded({Vec3::Zero()}, {h0}, g, 10.0);
+  const double ball = inverse_size_integral(graded, box, -1, [](const Vec3& p) { return p.norm() <= 1.0; });
+  const double a = g * 1.0 / h0;
+  const double exact = 4 * M_PI / (g * g * g) * (std::log(1 + a) - a * (3 * a + 2) / (2 * (1 + a) * (1 + a)));
+  BOOST_CHECK_CLOSE(ball, exact, 5.0);
 }
 
 BOOST_AUTO_TEST_CASE(edge_removal_of_a_tall_triangular_bipyramid) {

@@ -4,27 +4,18 @@
 #include <sstream>
 
 #include "libdel/core/error.hpp"
+#include "libdel/mesh/advfront/node_estimate.hpp"
 #include "libdel/mesh/advfront/size_field.hpp"
 
 namespace del::advfront {
 
-long estimate_nodes(const Surface& s, double domain_volume, const SizeField& size) {
-  const Vec3 lo = s.nodes.colwise().minCoeff().transpose(), hi = s.nodes.colwise().maxCoeff().transpose();
-  const int n = 24;
-  const Vec3 step = (hi - lo) / n;
-  double sum = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) {
-        const Vec3 p = lo + Vec3((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z());
-        const double h = size(p);
-        sum += 1.0 / (h * h * h);
-      }
-  const double box = step.prod() * n * n * n;
-  // A mesh of edge h has about one node per 0.55 h^3 (measured on the test meshes of
-  // tests/advfront and the tiny tunnel meshes; a regular tet has volume h^3/8.5).
-  const double inside = sum * step.prod() * (domain_volume / box) / 0.55;
-  return static_cast<long>(inside) + s.nodes.rows();
+long estimate_nodes(const Surface& s, const SizeField& size) {
+  std::vector<Vec3> x(s.nodes.rows());
+  for (Index i = 0; i < s.nodes.rows(); ++i) x[i] = s.nodes.row(i).transpose();
+  std::vector<std::array<int, 3>> t(s.tris.rows());
+  for (Index i = 0; i < s.tris.rows(); ++i) t[i] = {s.tris(i, 0), s.tris(i, 1), s.tris(i, 2)};
+  const RayParity domain(std::move(x), std::move(t));
+  return estimate_nodes(size, domain.box(), s.nodes.rows(), [&](const Vec3& p) { return domain.inside(p); });
 }
 
 MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log& log) {
@@ -35,7 +26,7 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
   std::vector<Vec3> pts(nb);
   for (int i = 0; i < nb; ++i) pts[i] = s.nodes.row(i).transpose();
   const SizeField size(pts, res.surface.node_size, opt.growth, opt.h_max);
-  res.estimated_nodes = estimate_nodes(s, res.surface.domain_volume, size);
+  res.estimated_nodes = estimate_nodes(s, size);
   DEL_REQUIRE(res.estimated_nodes <= opt.max_nodes,
               s.source << ": these sizes need about " << res.estimated_nodes << " nodes, more than the limit of "
                        << opt.max_nodes << " (--max-nodes); coarsen the surface, raise --growth or lower --h-max");

@@ -33,9 +33,9 @@ struct MeshResult {
   double seconds_front = 0, seconds_improve = 0, seconds_total = 0;
 };
 
-/// Estimated node count of a mesh that follows `size` inside the surface's domain (from the
-/// integral of 1/h^3 over the bounding box, scaled by domain/box volume).
-long estimate_nodes(const Surface& s, double domain_volume, const class SizeField& size);
+/// Estimated node count of a mesh that follows `size` inside the surface's domain
+/// (node_estimate.hpp; the domain by ray parity).
+long estimate_nodes(const Surface& s, const class SizeField& size);
 
 /// Meshes the domain bounded by `s` (its first `keep` nodes stay first, in order; the rest is
 /// renumbered by reverse Cuthill-McKee). `s` is checked and oriented outward in place.

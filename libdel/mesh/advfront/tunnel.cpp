@@ -13,18 +13,70 @@
 
 #include "libdel/core/error.hpp"
 #include "libdel/mesh/advfront/geometry.hpp"
+#include "libdel/mesh/advfront/node_estimate.hpp"
 #include "libdel/mesh/advfront/size_field.hpp"
 
 namespace del::advfront {
 
 Resolution resolution_named(const std::string& name) {
-  // Growth and largest edge tuned so that the FX-35 and F-Wing wing files of the same name
-  // give about the node counts of WINGS.md (see README.md for the measured counts).
-  if (name == "tiny") return {name, 0.6, 1.2};
-  if (name == "coarse") return {name, 0.55, 0.6};
-  if (name == "production") return {name, 0.18, 0.3};
+  // Node counts of the issue (the published production mesh had about 62 k nodes); largest
+  // edges and nominal growths as tuned before the counts were targeted (README.md).
+  if (name == "tiny") return {name, 0.6, 1.2, 1300};
+  if (name == "coarse") return {name, 0.55, 0.6, 8000};
+  if (name == "production") return {name, 0.18, 0.3, 60000};
   DEL_FAIL(bad_input, "unknown resolution '" << name << "' (tiny, coarse, production)");
 }
+
+namespace {
+
+// The growth rate whose mesh of the tunnel box around this wing has about `target` nodes: the
+// estimate (node_estimate.hpp) of the volume, the six walls and the wing's own nodes, from the
+// size field of the wing alone (the walls are sized by it). The nodes beyond the wing's fall
+// with the growth about as a power of it, so the secant method on their logarithm against
+// log g finds it in three or four estimates (a bisection took twelve, half a second on the
+// production wing). Growth kept in [0.05, 1] (the range the estimate was fitted on; past 1
+// the cells of the sheath grow by more than the front can follow): a target beyond it gets
+// the nearest end, with a note.
+double growth_for_target(const std::vector<Vec3>& x, const std::vector<double>& hw,
+                         const std::vector<std::array<int, 3>>& wing_tris, const double lo[3], const double hi[3],
+                         double h_max, double g0, long target, const Log& log) {
+  const RayParity wing(x, wing_tris);
+  const Box3 box{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])};
+  const double fixed = static_cast<double>(x.size());
+  auto grown = [&](double g) {  // estimated nodes beyond the wing's
+    const SizeField size(x, hw, g, h_max);
+    double n = inverse_size_integral(size, box, -1, [&](const Vec3& p) { return !wing.inside(p); }) / volume_per_node(g);
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        Box3 wall = box;
+        wall.lo[axis] = wall.hi[axis] = side ? hi[axis] : lo[axis];
+        n += inverse_size_integral(size, wall, axis, [](const Vec3&) { return true; }) / kAreaPerNode;
+      }
+    return n;
+  };
+  const double g_lo = 0.05, g_hi = 1.0;
+  const double want = std::log(std::max(1.0, static_cast<double>(target) - fixed));
+  double a = std::log(std::clamp(g0, g_lo, g_hi)), fa = std::log(grown(std::exp(a))) - want;
+  double b = std::clamp(a - fa / 2.5, std::log(g_lo), std::log(g_hi));  // a power 2.5 to start
+  double fb = std::log(grown(std::exp(b))) - want;
+  for (int it = 0; it < 12 && std::abs(fb) > 0.005 && b != a && fb != fa; ++it) {
+    const double c = std::clamp(b - fb * (b - a) / (fb - fa), std::log(g_lo), std::log(g_hi));
+    a = b;
+    fa = fb;
+    b = c;
+    fb = std::log(grown(std::exp(b))) - want;
+  }
+  if (std::abs(fb) > 0.02) {
+    std::ostringstream os;
+    os << "resolution: " << target << " nodes cannot be had with growth in [" << g_lo << ", " << g_hi
+       << "] at this largest edge (" << h_max << " m) and wing surface; growth " << std::exp(b) << " gives about "
+       << static_cast<long>(fixed + std::exp(fb + want));
+    log.note(os.str());
+  }
+  return std::exp(b);
+}
+
+}  // namespace
 
 namespace {
 
@@ -137,7 +189,17 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
     DEL_REQUIRE(hcnt[i] > 0, wing.path() << ": wing node " << i << " is used by no triangle");
     hw[i] = hsum[i] / hcnt[i];
   }
-  const SizeField size(std::vector<Vec3>(x.begin(), x.end()), hw, res.growth, out.h_max);
+  out.growth = res.growth;
+  if (res.target_nodes > 0) {
+    std::vector<std::array<int, 3>> wt(ntw);
+    for (int t = 0; t < ntw; ++t) wt[t] = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
+    out.growth = growth_for_target(x, hw, wt, lo, hi, out.h_max, res.growth, res.target_nodes, log);
+    out.target_nodes = res.target_nodes;
+    std::ostringstream os;
+    os << "resolution " << res.name << ": growth " << out.growth << " for about " << res.target_nodes << " nodes";
+    log.note(os.str());
+  }
+  const SizeField size(std::vector<Vec3>(x.begin(), x.end()), hw, out.growth, out.h_max);
 
   // Corners and the 12 box edges, discretised with equal steps of the integral of 1/h.
   auto corner_point = [&](int c) { return Vec3((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2]); };

@@ -12,13 +12,16 @@
 
 namespace del::advfront {
 
-/// A named sizing of WINGS.md.
+/// A named sizing of WINGS.md. In tunnel mode the growth rate is chosen for the node count
+/// (node_estimate.hpp), so that a named resolution means the same budget on any wing; in
+/// surface mode, and as the start of that search, the nominal growth is used.
 struct Resolution {
   std::string name;
-  double growth;        ///< size growth rate (1)
+  double growth;        ///< size growth rate (1), nominal
   double h_max_chords;  ///< largest edge, root chords
+  long target_nodes;    ///< node count the growth is chosen for in tunnel mode; 0: keep `growth`
 };
-/// tiny (~1-2 k nodes), coarse (~8 k), production (~60 k); exit 3 for another name.
+/// tiny (~1.3 k nodes), coarse (~8 k), production (~60 k); exit 3 for another name.
 Resolution resolution_named(const std::string& name);
 
 struct TunnelOptions {
@@ -32,6 +35,8 @@ struct TunnelSurface {
   int n_wing_nodes = 0;
   double h_max = 0;      ///< m
   double root_chord = 0; ///< m
+  double growth = 0;     ///< the growth rate the walls were sized with (for the volume too)
+  long target_nodes = 0; ///< the node count that growth was chosen for (0: as given)
 };
 
 /// Builds the closed tagged tunnel surface. h_max_override > 0 replaces the resolution's.
