@@ -40,12 +40,17 @@ void run(const std::string& cmd) {
   BOOST_REQUIRE_MESSAGE(std::system((cmd + " >/dev/null 2>&1").c_str()) == 0, "failed: " << cmd);
 }
 
-/// wing.h5 and the coarse tunnel mesh.h5 of a wing file (wing surface at `wing_res`).
+/// wing.h5 and the coarse tunnel mesh.h5 of a wing file (wing surface at `wing_res`). The
+/// tunnel is `coarse` at the growth 0.55 these tests were written with: with the growth chosen
+/// for 8 k nodes (0.487 on the FX-35 coarse wing) the steady residual at M 0.5, alpha 2 stalls
+/// at a drop of 6e-4 (CL steady to 4 digits) in an undamped high-frequency mode at the leading
+/// edge near y = 0.11 m, which twice the fourth-difference dissipation (k4 = 1/128) removes;
+/// docs/flow-method.md, known limits.
 void make_case(const Scratch& d, const std::string& toml, const std::string& wing_res) {
   const std::string bin = DEL_BIN_DIR;
   run(bin + "/wingmesh " + std::string(DEL_SOURCE_DIR) + "/data/wings/" + toml + " --resolution " + wing_res + " -o " +
       d.f("wing.h5") + " -q");
-  run(bin + "/advfront " + d.f("wing.h5") + " --resolution coarse -o " + d.f("mesh.h5") + " -q");
+  run(bin + "/advfront " + d.f("wing.h5") + " --resolution coarse --growth 0.55 -o " + d.f("mesh.h5") + " -q");
 }
 
 FlowRunSummary steady(const Scratch& d, double mach, double alpha, double drop, long steps, bool free_air,
@@ -96,8 +101,8 @@ BOOST_AUTO_TEST_CASE(fx35_lift_slope_matches_datcom) {
 }
 
 BOOST_AUTO_TEST_CASE(fwing_lift_slope_matches_datcom) {
-  // The F-Wing coarse wing surface does not close in advfront's coarse tunnel (advfront README,
-  // known limits): the tiny wing surface in the coarse tunnel is used.
+  // The tiny wing surface in the coarse tunnel (the coarse wing surface did not close in the
+  // mesher when this test was written; it does now, the test keeps its case).
   check_slope("fwing-tdt.toml", "tiny", 3.457, 27.0, 0.3866);
 }
 
