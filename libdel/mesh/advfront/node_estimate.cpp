@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "libdel/mesh/advfront/predicates.hpp"
 #include "libdel/mesh/advfront/size_field.hpp"
@@ -34,9 +35,12 @@ RayParity::RayParity(std::vector<Vec3> nodes, std::vector<std::array<int, 3>> tr
 bool RayParity::inside(const Vec3& p) const {
   for (int k = 0; k < 3; ++k)
     if (p[k] < box_.lo[k] || p[k] > box_.hi[k]) return false;
-  // The ray as a segment long enough to leave the box, and the triangles near its box.
-  const double L = 2 * (box_.hi - box_.lo).norm() + 1.0;
-  const Vec3 q = p + L * kRay;
+  // The ray as a segment just long enough to leave the box (no triangle lies beyond it; a
+  // longer one widens the column that is searched by its tilt), and the triangles near it.
+  double t_exit = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+    if (kRay[k] != 0) t_exit = std::min(t_exit, ((kRay[k] > 0 ? box_.hi[k] : box_.lo[k]) - p[k]) / kRay[k]);
+  const Vec3 q = p + (1.01 * t_exit + 1e-9 * (box_.hi - box_.lo).norm()) * kRay;
   near_.clear();
   tree_->query(p.cwiseMin(q), p.cwiseMax(q), near_);
   int crossings = 0;
