@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--growth", growth, "size growth rate away from the surface (size gained per unit distance; "
                                      "default from --resolution)");
-  app.add_option("--h-max", h_max, "largest edge length, m (default from --resolution; surface mode: unlimited)");
+  app.add_option("--h-max", h_max, "largest edge length, m (default from --resolution; surface mode: unlimited); with a named "
+                                   "resolution and no --growth, the growth is still chosen for its node count");
   app.add_option("--max-nodes", mo.max_nodes, "refuse (exit 3) a mesh estimated to need more nodes")->capture_default_str();
   app.add_option("--min-feature-ratio", mo.min_feature_ratio,
                  "smallest gap across the domain, as a fraction of the local surface size")->capture_default_str();
