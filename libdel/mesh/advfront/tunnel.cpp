@@ -196,7 +196,7 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
     out.growth = growth_for_target(x, hw, wt, lo, hi, out.h_max, res.growth, res.target_nodes, log);
     out.target_nodes = res.target_nodes;
     std::ostringstream os;
-    os << "resolution " << res.name << ": growth " << out.growth << " for about " << res.target_nodes << " nodes";
+    os << "resolution " << res.name << ": growth " << out.growth << " (chosen for about " << res.target_nodes << " nodes)";
     log.note(os.str());
   }
   const SizeField size(std::vector<Vec3>(x.begin(), x.end()), hw, out.growth, out.h_max);
