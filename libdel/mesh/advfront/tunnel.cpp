@@ -76,10 +76,6 @@ double growth_for_target(const std::vector<Vec3>& x, const std::vector<double>& 
   return std::exp(b);
 }
 
-}  // namespace
-
-namespace {
-
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
 struct FaceInfo {
@@ -194,7 +190,6 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
     std::vector<std::array<int, 3>> wt(ntw);
     for (int t = 0; t < ntw; ++t) wt[t] = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
     out.growth = growth_for_target(x, hw, wt, lo, hi, out.h_max, res.growth, res.target_nodes, log);
-    out.target_nodes = res.target_nodes;
     std::ostringstream os;
     os << "resolution " << res.name << ": growth " << out.growth << " (chosen for about " << res.target_nodes << " nodes)";
     log.note(os.str());

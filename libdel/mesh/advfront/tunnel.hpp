@@ -36,7 +36,6 @@ struct TunnelSurface {
   double h_max = 0;      ///< m
   double root_chord = 0; ///< m
   double growth = 0;     ///< the growth rate the walls were sized with (for the volume too)
-  long target_nodes = 0; ///< the node count that growth was chosen for (0: as given)
 };
 
 /// Builds the closed tagged tunnel surface. h_max_override > 0 replaces the resolution's.
