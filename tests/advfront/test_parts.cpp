@@ -40,10 +40,15 @@ double volume(const CellSet& m) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(octree_queries_match_brute_force) {
+namespace {
+
+// Random balls in a unit box at `offset`, queried against brute force while they are removed
+// and inserted again.
+void check_octree_against_brute_force(double offset) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  BallOctree tree({Vec3::Zero(), Vec3::Ones()}, 4, 20);
+  const Vec3 o = Vec3::Constant(offset);
+  BallOctree tree({o, o + Vec3::Ones()}, 4, 20);
   const int n = 3000;
   std::vector<Vec3> c(n);
   std::vector<double> r(n);
@@ -51,25 +56,31 @@ BOOST_AUTO_TEST_CASE(octree_queries_match_brute_force) {
   for (int i = 0; i < n; ++i) {
     // Mostly small balls packed near a corner (deep subtrees) and a few large ones.
     const double s = i % 50 == 0 ? 1.0 : 0.05;
-    c[i] = s * Vec3(u(rng), u(rng), u(rng));
+    c[i] = o + s * Vec3(u(rng), u(rng), u(rng));
     r[i] = i % 50 == 0 ? 0.2 * u(rng) : 0.01 * u(rng);
     tree.insert(i, c[i], r[i]);
     in[i] = 1;
   }
   auto check = [&](int queries) {
     for (int q = 0; q < queries; ++q) {
-      const Vec3 lo(u(rng) * 0.06, u(rng) * 0.06, u(rng) * 0.06);
+      const Vec3 lo = o + Vec3(u(rng) * 0.06, u(rng) * 0.06, u(rng) * 0.06);
       const Vec3 hi = lo + Vec3::Constant(0.02 * u(rng));
       std::vector<int> got;
       tree.query(lo, hi, got);
       std::sort(got.begin(), got.end());
-      std::vector<int> want;
+      BOOST_REQUIRE(std::adjacent_find(got.begin(), got.end()) == got.end());  // each once
+      // Every stored ball that meets the box is returned; others only when they miss it by
+      // less than the float rounding of the stored centres and radii (2^-24 relative to the
+      // coordinates, three times over: below 1e-6 (1 + offset)).
+      std::size_t k = 0;
       for (int i = 0; i < n; ++i) {
-        if (!in[i]) continue;
-        const Vec3 d = c[i] - c[i].cwiseMax(lo).cwiseMin(hi);
-        if (d.squaredNorm() <= r[i] * r[i]) want.push_back(i);
+        const double gap = (c[i] - c[i].cwiseMax(lo).cwiseMin(hi)).norm() - r[i];
+        const bool returned = k < got.size() && got[k] == i;
+        if (returned) ++k;
+        if (in[i] && gap <= 0) BOOST_REQUIRE_MESSAGE(returned, "ball " << i << " meets the box but is not returned");
+        if (returned) BOOST_REQUIRE_MESSAGE(in[i] && gap < 1e-6 * (1 + offset), "ball " << i << " returned, stored " << int(in[i]) << ", gap " << gap);
       }
-      BOOST_REQUIRE(got == want);
+      BOOST_REQUIRE(k == got.size());
     }
   };
   check(200);
@@ -87,6 +98,33 @@ BOOST_AUTO_TEST_CASE(octree_queries_match_brute_force) {
       in[i] = 1;
     }
   check(200);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(octree_queries_match_brute_force) {
+  // On a unit box at the origin and far from it (where the float rounding of centres is 1e4
+  // times coarser, and routes some centres across a split plane).
+  for (const double offset : {0.0, 1e4}) {
+    BOOST_TEST_CONTEXT("box offset " << offset) { check_octree_against_brute_force(offset); }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(octree_keeps_coincident_balls_past_its_depth_limit) {
+  // 30 balls at one centre cannot be split apart: the deepest leaf holds them past its bucket.
+  BallOctree tree({Vec3::Zero(), Vec3::Ones()}, 4, 6);
+  const Vec3 p(0.3, 0.3, 0.3);
+  for (int i = 0; i < 30; ++i) tree.insert(i, p, 0.001 * i);
+  std::vector<int> got;
+  tree.query(p, p, got);
+  BOOST_CHECK_EQUAL(got.size(), 30u);
+  for (int i = 0; i < 30; i += 2) tree.remove(i);
+  got.clear();
+  tree.query(p + Vec3::Constant(0.01), p + Vec3::Constant(0.02), got);  // gap 0.0173: balls r > 0.0173
+  std::sort(got.begin(), got.end());
+  const std::vector<int> want{19, 21, 23, 25, 27, 29};
+  BOOST_CHECK_EQUAL_COLLECTIONS(got.begin(), got.end(), want.begin(), want.end());
+  BOOST_CHECK_EQUAL(tree.size(), 15u);
 }
 
 BOOST_AUTO_TEST_CASE(key_map_matches_unordered_map) {

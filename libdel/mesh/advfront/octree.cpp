@@ -1,33 +1,87 @@
 #include "libdel/mesh/advfront/octree.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
 namespace del::advfront {
+namespace {
 
-BallOctree::BallOctree(const Box3& root, int bucket, int max_depth)
-    : bucket_(bucket), max_depth_(max_depth) {
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// Doubles to floats rounded down / up, so that a float box holds the double one.
+float down(double v) {
+  const float f = static_cast<float>(v);
+  return f > v ? std::nextafter(f, -kInf) : f;
+}
+float up(double v) {
+  const float f = static_cast<float>(v);
+  return f < v ? std::nextafter(f, kInf) : f;
+}
+
+}  // namespace
+
+BallOctree::BallOctree(const Box3& root, int bucket, int max_depth) : bucket_(bucket), max_depth_(max_depth) {
   Node n;
-  // Pad the root a little so that centres on its faces fall inside.
-  const Eigen::Vector3d pad = 1e-9 * (root.hi - root.lo).cwiseAbs() + Eigen::Vector3d::Constant(1e-12);
+  // Pad the root so that centres on its faces, and their float roundings (items are routed by
+  // their float centres), fall inside.
+  Eigen::Vector3d pad;
+  for (int a = 0; a < 3; ++a)
+    pad[a] = 1e-6 * std::max({std::abs(root.lo[a]), std::abs(root.hi[a]), std::abs(root.hi[a] - root.lo[a])}) + 1e-12;
   n.box = {root.lo - pad, root.hi + pad};
   nodes_.push_back(std::move(n));
   sync(0);
 }
 
 void BallOctree::sync(int k) {
-  if (reach_.size() < nodes_.size()) reach_.resize(nodes_.size());
   const Node& n = nodes_[k];
-  Reach& r = reach_[k];
-  for (int a = 0; a < 3; ++a) {
-    const double lo = n.box.lo[a] - n.max_r, hi = n.box.hi[a] + n.max_r;
-    r.lo[a] = static_cast<float>(lo);
-    if (r.lo[a] > lo) r.lo[a] = std::nextafter(r.lo[a], -std::numeric_limits<float>::infinity());
-    r.hi[a] = static_cast<float>(hi);
-    if (r.hi[a] < hi) r.hi[a] = std::nextafter(r.hi[a], std::numeric_limits<float>::infinity());
+  if (k == 0) {
+    for (int a = 0; a < 3; ++a) {
+      root_lo_[a] = down(n.box.lo[a] - n.max_r);
+      root_hi_[a] = up(n.box.hi[a] + n.max_r);
+    }
+    return;
   }
-  r.first_child = n.first_child;
+  const auto b = static_cast<std::size_t>(block_of(k));
+  if (reach_.size() <= b) reach_.resize(b + 1);
+  const int lane = (k - 1) & 7;
+  Reach& r = reach_[b];
+  for (int a = 0; a < 3; ++a) {
+    r.lo[a][lane] = down(n.box.lo[a] - n.max_r);
+    r.hi[a][lane] = up(n.box.hi[a] + n.max_r);
+  }
+  r.first_child[lane] = n.first_child;
+  r.slab[lane] = n.slab;
+  r.count[lane] = n.count;
+}
+
+void BallOctree::add_item(int k, const Item& it) {
+  Node& n = nodes_[k];
+  if (n.count < bucket_) {
+    if (n.slab < 0) {
+      if (!free_slabs_.empty()) {
+        n.slab = free_slabs_.back();
+        free_slabs_.pop_back();
+      } else {
+        n.slab = static_cast<int>(pool_.size() / static_cast<std::size_t>(bucket_));
+        pool_.resize(pool_.size() + static_cast<std::size_t>(bucket_));
+      }
+    }
+    pool_[static_cast<std::size_t>(n.slab) * bucket_ + n.count] = it;
+  } else {
+    n.extra.push_back(it);
+  }
+  ++n.count;
+  n.max_r = std::max(n.max_r, static_cast<double>(it.r));
+  slot_[it.id] = k;
+}
+
+void BallOctree::release_slab(Node& n) {
+  if (n.slab >= 0) free_slabs_.push_back(n.slab);
+  n.slab = -1;
+  n.count = 0;
+  n.extra = {};
 }
 
 void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
@@ -36,23 +90,33 @@ void BallOctree::insert(int id, const Eigen::Vector3d& centre, double radius) {
     slot_.resize(n, -1);
   }
   if (slot_[id] >= 0) remove(id);
-  // Walk down updating the subtree radius bound.
+  // The float ball holds the double one: its radius covers the centre's rounding (the sum of
+  // the coordinate errors bounds its length) and, by a relative 4e-7, the rounding of the float
+  // distance test in query().
+  Item it{{static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z())}, 0.0f, id};
+  double err = 0;
+  for (int a = 0; a < 3; ++a) err += std::abs(centre[a] - static_cast<double>(it.c[a]));
+  it.r = up((radius + err) * (1 + 4e-7));
+  const Eigen::Vector3d c(it.c[0], it.c[1], it.c[2]);
+  // Walk down (by the float centre) updating the subtree radius bounds; a full leaf splits
+  // first, unless it is as deep as allowed.
   int k = 0;
   for (;;) {
-    if (radius > nodes_[k].max_r) {
-      nodes_[k].max_r = radius;
+    if (it.r > nodes_[k].max_r) {
+      nodes_[k].max_r = it.r;
       sync(k);
     }
-    if (nodes_[k].first_child < 0) break;
+    if (nodes_[k].first_child < 0) {
+      if (nodes_[k].count < bucket_ || nodes_[k].depth >= max_depth_) break;
+      split(k);
+    }
     const Eigen::Vector3d mid = 0.5 * (nodes_[k].box.lo + nodes_[k].box.hi);
-    const int oct = (centre.x() > mid.x() ? 1 : 0) | (centre.y() > mid.y() ? 2 : 0) |
-                    (centre.z() > mid.z() ? 4 : 0);
+    const int oct = (c.x() > mid.x() ? 1 : 0) | (c.y() > mid.y() ? 2 : 0) | (c.z() > mid.z() ? 4 : 0);
     k = nodes_[k].first_child + oct;
   }
-  nodes_[k].items.push_back({{centre.x(), centre.y(), centre.z()}, radius, id});
-  slot_[id] = k;
+  add_item(k, it);
   ++count_;
-  if (static_cast<int>(nodes_[k].items.size()) > bucket_ && nodes_[k].depth < max_depth_) split(k);
+  sync(k);
 }
 
 void BallOctree::split(int k) {
@@ -76,15 +140,14 @@ void BallOctree::split(int k) {
                                (oct & 4) ? b.hi.z() : mid.z());
     nodes_[first + oct] = std::move(c);
   }
+  std::vector<Item> items;
+  items.reserve(static_cast<std::size_t>(nodes_[k].count));
+  for (int i = 0; i < nodes_[k].count; ++i) items.push_back(item_at(nodes_[k], i));
+  release_slab(nodes_[k]);
   nodes_[k].first_child = first;
-  std::vector<Item> items = std::move(nodes_[k].items);
-  nodes_[k].items = {};
   for (const Item& it : items) {
     const int oct = (it.c[0] > mid.x() ? 1 : 0) | (it.c[1] > mid.y() ? 2 : 0) | (it.c[2] > mid.z() ? 4 : 0);
-    Node& child = nodes_[first + oct];
-    child.items.push_back(it);
-    child.max_r = std::max(child.max_r, it.r);
-    slot_[it.id] = first + oct;
+    add_item(first + oct, it);
   }
   sync(k);
   for (int oct = 0; oct < 8; ++oct) sync(first + oct);
@@ -92,23 +155,27 @@ void BallOctree::split(int k) {
 
 void BallOctree::remove(int id) {
   if (!contains(id)) return;
-  auto& items = nodes_[slot_[id]].items;
-  auto it = std::find_if(items.begin(), items.end(), [id](const Item& i) { return i.id == id; });
-  const double radius = it->r;
-  // Keep the order of the others (determinism does not need it, but it keeps queries stable).
-  items.erase(it);
   const int leaf = slot_[id];
+  Node& n = nodes_[leaf];
+  int i = 0;
+  while (item_at(n, i).id != id) ++i;
+  const double radius = item_at(n, i).r;
+  // Keep the order of the others (determinism does not need it, but it keeps queries stable).
+  for (int j = i; j + 1 < n.count; ++j) item_at(n, j) = item_at(n, j + 1);
+  if (n.count > bucket_) n.extra.pop_back();
+  --n.count;
   slot_[id] = -1;
   --count_;
-  if (radius >= nodes_[leaf].max_r) {
+  if (n.count == 0) release_slab(n);
+  if (radius >= n.max_r) {
     // The leaf's bound was this ball: tighten it to the balls left (its ancestors keep theirs
     // until they collapse; tightening them too was measured no faster).
     double r = 0;
-    for (const Item& other : items) r = std::max(r, other.r);
-    nodes_[leaf].max_r = r;
-    sync(leaf);
+    for (int j = 0; j < n.count; ++j) r = std::max(r, static_cast<double>(item_at(n, j).r));
+    n.max_r = r;
   }
-  if (nodes_[leaf].parent >= 0) collapse(nodes_[leaf].parent);
+  sync(leaf);
+  if (n.parent >= 0) collapse(n.parent);
 }
 
 void BallOctree::collapse(int k) {
@@ -117,56 +184,82 @@ void BallOctree::collapse(int k) {
   // to be empty left the wake of the front full of leaves with one or two balls, and the
   // queries walked them all.
   while (k >= 0) {
-    Node& n = nodes_[k];
-    std::size_t total = 0;
+    const int first = nodes_[k].first_child;
+    int total = 0;
     for (int c = 0; c < 8; ++c) {
-      const Node& child = nodes_[n.first_child + c];
+      const Node& child = nodes_[first + c];
       if (child.first_child >= 0) return;
-      total += child.items.size();
+      total += child.count;
     }
-    if (2 * total > static_cast<std::size_t>(bucket_)) return;
-    const int first = n.first_child;
-    n.items.clear();
-    n.max_r = 0;
+    if (2 * total > bucket_) return;
+    nodes_[k].first_child = -1;
+    nodes_[k].max_r = 0;
     for (int c = 0; c < 8; ++c) {
       Node& child = nodes_[first + c];
-      for (const Item& it : child.items) {
-        n.items.push_back(it);
-        n.max_r = std::max(n.max_r, it.r);
-        slot_[it.id] = k;
-      }
-      child.items = {};
+      for (int i = 0; i < child.count; ++i) add_item(k, item_at(child, i));
+      release_slab(child);
     }
     free_blocks_.push_back(first);
-    n.first_child = -1;
     sync(k);
-    k = n.parent;
+    k = nodes_[k].parent;
   }
 }
 
+void BallOctree::scan(int k, int slab, int count, const float* qlo, const float* qhi, std::vector<int>& out) const {
+  auto test = [&](const Item& it) {
+    // squared distance from the centre to the box, in floats (the radius covers the rounding)
+    float d2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const float v = it.c[a] < qlo[a] ? qlo[a] - it.c[a] : (it.c[a] > qhi[a] ? it.c[a] - qhi[a] : 0.0f);
+      d2 += v * v;
+    }
+    if (d2 <= it.r * it.r) out.push_back(it.id);
+  };
+  const Item* items = pool_.data() + static_cast<std::size_t>(slab) * bucket_;
+  for (int i = 0, n = std::min(count, bucket_); i < n; ++i) test(items[i]);
+  if (count > bucket_)
+    for (const Item& it : nodes_[k].extra) test(it);
+}
+
 void BallOctree::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::vector<int>& out) const {
-  // Small explicit stack: no recursion, no allocation beyond `stack`.
+  float qlo[3], qhi[3];
+  for (int a = 0; a < 3; ++a) {
+    qlo[a] = down(lo[a]);
+    qhi[a] = up(hi[a]);
+    if (root_lo_[a] > qhi[a] || root_hi_[a] < qlo[a]) return;
+  }
+  const Node& root = nodes_[0];
+  if (root.first_child < 0) {
+    if (root.count > 0) scan(0, root.slab, root.count, qlo, qhi, out);
+    return;
+  }
+  // Small explicit stack of first children of inner nodes: no recursion, no allocation.
   int stack[8 * 64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = root.first_child;
   while (top > 0) {
-    const int k = stack[--top];
-    const Reach& r = reach_[k];
-    if (r.lo[0] > hi.x() || r.hi[0] < lo.x() || r.lo[1] > hi.y() || r.hi[1] < lo.y() || r.lo[2] > hi.z() ||
-        r.hi[2] < lo.z())
-      continue;
-    if (r.first_child >= 0) {
-      for (int c = 7; c >= 0; --c) stack[top++] = r.first_child + c;
-      continue;
+    const int first = stack[--top];
+    const Reach& r = reach_[static_cast<std::size_t>(block_of(first))];
+    unsigned mask = 0;
+    for (int c = 0; c < 8; ++c) {
+      const bool meets = (r.lo[0][c] <= qhi[0]) & (r.hi[0][c] >= qlo[0]) & (r.lo[1][c] <= qhi[1]) &
+                         (r.hi[1][c] >= qlo[1]) & (r.lo[2][c] <= qhi[2]) & (r.hi[2][c] >= qlo[2]);
+      mask |= static_cast<unsigned>(meets) << c;
     }
-    for (const Item& it : nodes_[k].items) {
-      // squared distance from the centre to the box
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a) {
-        const double v = it.c[a] < lo[a] ? lo[a] - it.c[a] : (it.c[a] > hi[a] ? it.c[a] - hi[a] : 0.0);
-        d2 += v * v;
-      }
-      if (d2 <= it.r * it.r) out.push_back(it.id);
+    // Leaves at once, in order; inner children onto the stack so that they pop in order. (The
+    // results come in another order than a plain depth-first walk's, but a fixed one.)
+    unsigned inner = 0;
+    for (unsigned m = mask; m; m &= m - 1) {
+      const int c = std::countr_zero(m);
+      if (r.first_child[c] >= 0)
+        inner |= 1u << c;
+      else if (r.count[c] > 0)
+        scan(first + c, r.slab[c], r.count[c], qlo, qhi, out);
+    }
+    while (inner) {
+      const int c = 31 - std::countl_zero(inner);
+      inner &= ~(1u << c);
+      stack[top++] = r.first_child[c];
     }
   }
 }

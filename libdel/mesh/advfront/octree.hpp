@@ -31,24 +31,28 @@ class BallOctree {
   [[nodiscard]] bool contains(int id) const {
     return id >= 0 && id < static_cast<int>(slot_.size()) && slot_[id] >= 0;
   }
-  /// Appends to `out` the ids of stored balls that intersect the box [lo, hi] (a superset is
-  /// never returned: the ball-box test is exact up to rounding).
+  /// Appends to `out` the ids of stored balls that may intersect the box [lo, hi]: every ball
+  /// that does, and perhaps one within a float rounding of it (centres and radii are kept in
+  /// floats, the radius rounded up to cover the centre's rounding; callers test exactly after).
   void query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::vector<int>& out) const;
   [[nodiscard]] std::size_t size() const { return count_; }
 
  private:
-  // A stored ball, kept in its leaf: a query reads a leaf's balls from one array, not each
-  // ball's centre from a table by id (the walk is bound by memory, not arithmetic).
+  // A stored ball, kept in its leaf's slab: a query reads a leaf's balls from one short array,
+  // not each ball's centre from a table by id (the walk is bound by memory, not arithmetic).
+  // Floats halve the bytes; the ball (c, r) holds the double ball it stands for.
   struct Item {
-    double c[3];
-    double r;
+    float c[3];
+    float r;
     int id;
   };
   struct Node {
     Box3 box;
     double max_r = 0;
     int first_child = -1;     // 8 consecutive children, or -1 for a leaf
-    std::vector<Item> items;  // leaves only
+    int slab = -1;            // leaves: its first bucket_ items are pool_[slab * bucket_ ...]
+    int count = 0;            // leaves: items held (those past bucket_ in `extra`)
+    std::vector<Item> extra;  // leaves at the largest depth only, past a full slab
     int depth = 0;
     int parent = -1;
   };
@@ -56,20 +60,36 @@ class BallOctree {
   /// Makes `node` a leaf again, upwards, while its children are leaves with at most half a
   /// bucket of balls together.
   void collapse(int node);
+  void add_item(int leaf, const Item& it);
+  void release_slab(Node& n);
+  [[nodiscard]] const Item* slab_items(const Node& n) const { return pool_.data() + static_cast<std::size_t>(n.slab) * bucket_; }
+  [[nodiscard]] Item& item_at(Node& n, int i) {
+    return i < bucket_ ? pool_[static_cast<std::size_t>(n.slab) * bucket_ + i] : n.extra[i - bucket_];
+  }
 
-  // What a query reads of a node, packed apart from the rest (the walk is bound by memory): the
-  // box widened by the node's radius bound, rounded outward to floats (half the bytes of
-  // doubles; a wider box only costs a visit), and its children. reach_[k] follows nodes_[k].
+  // What a query reads of the nodes, packed apart from the rest (the walk is bound by memory
+  // and by its branches): for each block of 8 siblings, their boxes widened by their radius
+  // bounds, rounded outward to floats (a wider box only costs a visit), lane by lane, so that
+  // one pass of compares gives the mask of the siblings a query box meets (the compiler
+  // vectorises it) instead of one unpredictable branch per child; and, for leaves, where their
+  // balls are, so that a query never reads a Node. Block b holds nodes 1 + 8 b .. 8 + 8 b
+  // (children are allocated 8 at a time after the root).
   struct Reach {
-    float lo[3], hi[3];
-    int first_child = -1;
+    float lo[3][8], hi[3][8];
+    int first_child[8];  // -1: a leaf
+    int slab[8], count[8];
   };
   void sync(int node);
+  [[nodiscard]] static int block_of(int node) { return (node - 1) >> 3; }
+  void scan(int node, int slab, int count, const float* qlo, const float* qhi, std::vector<int>& out) const;
 
   std::vector<Node> nodes_;
-  std::vector<Reach> reach_;
-  std::vector<int> free_blocks_;         // first ids of 8-node blocks freed by collapse
-  std::vector<int> slot_;  // by id: leaf node holding it, -1 when not stored
+  std::vector<Reach> reach_;       // by block of siblings
+  float root_lo_[3], root_hi_[3];  // the root's widened box
+  std::vector<Item> pool_;         // leaf slabs of bucket_ items
+  std::vector<int> free_slabs_;
+  std::vector<int> free_blocks_;   // first ids of 8-node blocks freed by collapse
+  std::vector<int> slot_;          // by id: leaf node holding it, -1 when not stored
   int bucket_, max_depth_;
   std::size_t count_ = 0;
 };
