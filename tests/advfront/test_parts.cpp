@@ -255,7 +255,7 @@ BOOST_AUTO_TEST_CASE(edge_on_the_boundary_is_kept) {
   EdgeMemo memo;
   BOOST_CHECK(!remove_an_edge(m, 0, memo));
   // Its edges are remembered as tried: a second call in the same round does not look again.
-  BOOST_CHECK_EQUAL(memo.size(), 6u);
+  BOOST_CHECK_EQUAL(memo.tried.size(), 6u);
   BOOST_CHECK_EQUAL(m.live_cells().size(), 4u);
 }
 

@@ -18,6 +18,12 @@ int CellSet::orientation(const Cell& c) const { return orient3d(x[c[0]], x[c[1]]
 
 std::vector<int> CellSet::sharing(std::initializer_list<int> nodes) const {
   std::vector<int> out;
+  sharing(nodes, out);
+  return out;
+}
+
+void CellSet::sharing(std::initializer_list<int> nodes, std::vector<int>& out) const {
+  out.clear();
   // Walk the shortest of the nodes' cell lists.
   int first = *nodes.begin();
   for (int k : nodes)
@@ -29,7 +35,6 @@ std::vector<int> CellSet::sharing(std::initializer_list<int> nodes) const {
       if (k != first) all = all && (c[0] == k || c[1] == k || c[2] == k || c[3] == k);
     if (all) out.push_back(t);
   }
-  return out;
 }
 
 double CellSet::worst() const {

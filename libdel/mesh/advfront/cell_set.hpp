@@ -27,6 +27,8 @@ struct CellSet {
   [[nodiscard]] int orientation(const Cell& c) const;
   /// Live cells holding every given node.
   [[nodiscard]] std::vector<int> sharing(std::initializer_list<int> nodes) const;
+  /// The same into `out` (cleared first).
+  void sharing(std::initializer_list<int> nodes, std::vector<int>& out) const;
   /// Smallest mean ratio of the live cells.
   [[nodiscard]] double worst() const;
   /// Live cells under `target`, worst first (ties by index: deterministic).

@@ -10,9 +10,9 @@
 // (exact orientation: the new cells then tile the same polyhedron). Boundary faces are never
 // swapped: an edge on the boundary has an open ring, a boundary face has one cell.
 #include <cstdint>
-#include <unordered_set>
 
 #include "libdel/mesh/advfront/cell_set.hpp"
+#include "libdel/mesh/advfront/key_map.hpp"
 
 namespace del::advfront {
 
@@ -21,8 +21,12 @@ constexpr int kMaxEdgeRing = 7;
 
 /// Edges (a < b, packed a * 2^32 + b) whose removal was tried without gain in this round: a
 /// cell under the target shares most of its edges with other such cells, and a ring that did
-/// not improve rarely does after a change elsewhere in the round.
-using EdgeMemo = std::unordered_set<std::uint64_t>;
+/// not improve rarely does after a change elsewhere in the round. With the scratch list of an
+/// edge's cells (this runs for every edge of ~100 k cells: no allocation per edge).
+struct EdgeMemo {
+  KeyMap tried;
+  std::vector<int> around;
+};
 
 /// Tries to remove each edge of cell t not in `memo`; true when one was removed. Edges tried
 /// without gain go into `memo`.
