@@ -248,13 +248,23 @@ void BallOctree::query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std
     }
     // Leaves at once, in order; inner children onto the stack so that they pop in order. (The
     // results come in another order than a plain depth-first walk's, but a fixed one.)
-    unsigned inner = 0;
+    // The walk waits on memory: ask for every block and slab the mask needs before reading any.
+    unsigned inner = 0, leaves = 0;
     for (unsigned m = mask; m; m &= m - 1) {
       const int c = std::countr_zero(m);
-      if (r.first_child[c] >= 0)
+      if (r.first_child[c] >= 0) {
         inner |= 1u << c;
-      else if (r.count[c] > 0)
-        scan(first + c, r.slab[c], r.count[c], qlo, qhi, out);
+        __builtin_prefetch(&reach_[static_cast<std::size_t>(block_of(r.first_child[c]))]);
+      } else if (r.count[c] > 0) {
+        leaves |= 1u << c;
+        const char* slab = reinterpret_cast<const char*>(pool_.data() + static_cast<std::size_t>(r.slab[c]) * bucket_);
+        const int bytes = std::min(r.count[c], bucket_) * static_cast<int>(sizeof(Item));
+        for (int b = 0; b < bytes; b += 64) __builtin_prefetch(slab + b);
+      }
+    }
+    for (unsigned m = leaves; m; m &= m - 1) {
+      const int c = std::countr_zero(m);
+      scan(first + c, r.slab[c], r.count[c], qlo, qhi, out);
     }
     while (inner) {
       const int c = 31 - std::countl_zero(inner);
