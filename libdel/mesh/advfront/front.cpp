@@ -361,6 +361,28 @@ class Mesher {
     return false;
   }
 
+  // The other way round: are the tet's vertices not on triangle g strictly on one side of g's
+  // plane? Then the tet meets g's plane only at shared vertices, where no crossing is counted
+  // (segment_triangle_conflict). A front face beside a good candidate usually has the tet on
+  // its inner side, which the tet's own planes do not always show. The margin covers the
+  // rounding of the normal for any shape of g (it scales with the edge lengths, not the area).
+  bool plane_separates(const Tet& t, const Tri& g) const {
+    const Vec3& a = x_[g[0]];
+    const Vec3 e1 = x_[g[1]] - a, e2 = x_[g[2]] - a;
+    const Vec3 n = e1.cross(e2);
+    const double scale = 1e-10 * e1.lpNorm<Eigen::Infinity>() * e2.lpNorm<Eigen::Infinity>();
+    int side = 0;
+    for (int k : t) {
+      if (k == g[0] || k == g[1] || k == g[2]) continue;
+      const Vec3 r = x_[k] - a;
+      const double s = n.dot(r), tol = scale * r.lpNorm<Eigen::Infinity>();
+      const int sk = s > tol ? 1 : (s < -tol ? -1 : 0);
+      if (sk == 0 || (side != 0 && sk != side)) return false;
+      side = sk;
+    }
+    return side != 0;
+  }
+
 #ifdef ADVFRONT_PARANOID
   // Debug builds: the front must never cross itself. Checks the faces near a tet after adding.
   void check_front_near(const Tet& t) {
@@ -428,7 +450,7 @@ class Mesher {
         const Vec3 q = closest_point_on_triangle(x_[d], x_[gv[0]], x_[gv[1]], x_[gv[2]]);
         if ((q - x_[d]).squaredNorm() < clear2) return 2;
       }
-      if (separated(planes, gv, eps)) return -1;
+      if (separated(planes, gv, eps) || plane_separates(t, gv)) return -1;
       for (int k = 0; k < 3; ++k)
         if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x_)) return 3;
       for (int k = 0; k < 3; ++k)
