@@ -531,6 +531,26 @@ class Mesher {
     cand.clear();
     near_.clear();
     node_tree_.query(ideal - Vec3::Constant(R), ideal + Vec3::Constant(R), near_);
+    // The front faces on each edge of this one, as (edge, third vertex): an apex that is such
+    // a third vertex closes that face. Read from the faces at the vertices (which the checks
+    // read next anyway), not looked up in the face table per candidate (a cache miss each).
+    std::vector<std::array<int, 2>>& closers = closers_;
+    closers.clear();
+    for (int e = 0; e < 3; ++e) {
+      const int p = v[e], q = v[(e + 1) % 3];
+      for (int g : node_faces_[p]) {
+        if (g == fid) continue;
+        int third = -1;
+        bool has_q = false;
+        for (int w : faces_[g].v) {
+          if (w == q)
+            has_q = true;
+          else if (w != p)
+            third = w;
+        }
+        if (has_q && third >= 0) closers.push_back({e, third});
+      }
+    }
     bool crowded = false;  // an existing node near the ideal point: do not add one beside it
     Vec3 visible = Vec3::Zero();  // centre of the candidate nodes
     int n_visible = 0;
@@ -544,7 +564,9 @@ class Mesher {
       if (k < n_fixed_ && v[0] < n_fixed_ && v[1] < n_fixed_ && v[2] < n_fixed_ && q < kBoundaryTetFloor) continue;
       // Prefer apexes that close neighbouring front faces: it keeps the front from folding
       // over itself (the usual cause of cavities that cannot be closed).
-      const int closes = (find_face(v[0], v[1], k) >= 0) + (find_face(v[1], v[2], k) >= 0) + (find_face(v[2], v[0], k) >= 0);
+      int closes = 0;
+      for (int e = 0; e < 3; ++e)
+        closes += std::any_of(closers.begin(), closers.end(), [&](const std::array<int, 2>& c) { return c[0] == e && c[1] == k; });
       cand.push_back({q + (q > 0.15 ? 0.15 * closes : 0.0), k, x_[k]});
       visible += x_[k];
       ++n_visible;
@@ -969,6 +991,7 @@ class Mesher {
   int refronts_ = 0;
   long attempts_ = 0, recoveries_ = 0, tets_removed_ = 0, pockets_filled_ = 0, pocket_tets_ = 0;
   std::array<long, 7> rejects_{};
+  std::vector<std::array<int, 2>> closers_;  // try_face's scratch list
   long cand_count_ = 0;
   bool explain_ = false;
 };
