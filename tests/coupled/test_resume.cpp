@@ -122,11 +122,16 @@ BOOST_AUTO_TEST_CASE(damaged_newest_checkpoint_is_skipped) {
   BOOST_REQUIRE_MESSAGE(sh(c.coupled() + "--max-steps 300 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run, c.dir, &err) == 0, err);
   const auto all = del::coupled::list_checkpoints(run + "/checkpoints");
   BOOST_REQUIRE_EQUAL(all.size(), 3u);
-  {  // flip bytes in the middle of the newest one
+  {  // overwrite 64 bytes at each eighth of the newest one: the state arrays fill most of the
+     // file, so this damages them whatever the layout (one spot in the middle can fall in
+     // unused space, and the checkpoint is then rightly read as intact)
+    const auto size = fs::file_size(all.front());
     std::fstream f(all.front(), std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(static_cast<std::streamoff>(fs::file_size(all.front()) / 2));
     const char junk[64] = {'x'};
-    f.write(junk, sizeof junk);
+    for (int k = 1; k < 8; ++k) {
+      f.seekp(static_cast<std::streamoff>(size * k / 8));
+      f.write(junk, sizeof junk);
+    }
   }
   const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + c.conditions + "--start-flow " + c.steady +
                           " --no-plot " + run_args + "--resume -o " + run;
