@@ -159,7 +159,8 @@ class Mesher {
   }
 
  private:
-  // The advancing front proper: faces from the queue, smallest first (by classes of area, see order_key), until it is empty.
+  // The advancing front proper: faces from the queue, smallest first (by classes of area, see
+  // order_key), until it is empty.
   void advance() {
     // Face ids are used again only here: fill_pockets() relies on new faces being appended.
     recycle_ = true;
