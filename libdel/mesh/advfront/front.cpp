@@ -12,7 +12,6 @@
 #include <unordered_set>
 
 #include "libdel/core/error.hpp"
-#include "libdel/mesh/advfront/key_map.hpp"
 #include "libdel/mesh/advfront/octree.hpp"
 #include "libdel/mesh/advfront/predicates.hpp"
 #include "libdel/mesh/advfront/star_fill.hpp"
@@ -258,7 +257,6 @@ class Mesher {
     }
     ++faces_made_;
     for (int k = 0; k < 3; ++k) node_faces_[v[k]].push_back(id);
-    face_of_.emplace(face_key(v[0], v[1], v[2]), id);
     face_tree_.insert(id, c, r);
     push(id);
     return id;
@@ -267,7 +265,6 @@ class Mesher {
   void remove_face(int id) {
     Face& f = faces_[id];
     f.alive = false;
-    face_of_.erase(face_key(f.v[0], f.v[1], f.v[2]));
     face_tree_.remove(id);
     for (int k = 0; k < 3; ++k) {
       auto& nf = node_faces_[f.v[k]];
@@ -277,8 +274,15 @@ class Mesher {
     free_faces_.push_back(id);
   }
 
+  // The live front face with vertices {a, b, c} (either orientation), or -1: from a's faces,
+  // a short list the checks have just read (a table of all front faces missed the cache at
+  // every lookup).
   int find_face(int a, int b, int c) const {
-    return face_of_.find(face_key(a, b, c));
+    for (int g : node_faces_[a]) {
+      const Tri& v = faces_[g].v;
+      if ((v[0] == b || v[1] == b || v[2] == b) && (v[0] == c || v[1] == c || v[2] == c)) return g;
+    }
+    return -1;
   }
 
   /// Adds a tet; `from` is the front face it was built on (or -1), whose background size
@@ -974,7 +978,6 @@ class Mesher {
   std::vector<int> free_faces_;  // ids of closed faces, for new_face() while recycle_
   bool recycle_ = false;
   long faces_made_ = 0;
-  KeyMap face_of_;  // front faces by face_key
   std::unordered_set<std::uint64_t> boundary_face_;  // keys of the input triangles
   BallOctree face_tree_, node_tree_, all_tree_;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;

@@ -1,9 +1,9 @@
 #pragma once
-// An open-addressing hash map from 64-bit keys to ints, for the face tables of the mesher (a
-// face is the key of its sorted vertex ids). std::unordered_map allocates a node per entry and
-// chases a pointer per lookup; the front asks it several times per candidate apex, and that
-// was most of the time of a face attempt. Here a lookup reads one or two neighbouring slots of
-// one array (linear probing, Fibonacci hashing, at most half full counting erased slots).
+// An open-addressing hash map from 64-bit keys to ints, for sets of mesh entities keyed by
+// their sorted vertex ids (the improvement's memo of tried edges). std::unordered_map allocates
+// a node per entry and chases a pointer per lookup. Here a lookup reads one or two neighbouring
+// slots of one array (linear probing, Fibonacci hashing, at most half full counting erased
+// slots). (The front's face table was one too, until the faces at a vertex proved cheaper.)
 #include <cstddef>
 #include <cstdint>
 #include <vector>
