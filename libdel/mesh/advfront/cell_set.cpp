@@ -28,6 +28,8 @@ void CellSet::sharing(std::initializer_list<int> nodes, std::vector<int>& out) c
   int first = *nodes.begin();
   for (int k : nodes)
     if (node_cells[k].size() < node_cells[first].size()) first = k;
+  // (The cells are scattered in memory: ask for all of them before reading the first.)
+  for (int t : node_cells[first]) __builtin_prefetch(&cells[t]);
   for (int t : node_cells[first]) {
     const Cell& c = cells[t];
     bool all = true;

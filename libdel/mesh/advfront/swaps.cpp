@@ -33,10 +33,24 @@ int edge_ring(const CellSet& m, int a, int b, const std::vector<int>& around, st
   // Each cell gives an ordered pair (p, q) with (a, b, p, q) positive.
   std::array<std::array<int, 2>, kMaxEdgeRing> pairs{};
   for (int i = 0; i < n; ++i) {
-    int o[2], k = 0;
-    for (int v : m.cells[around[i]])
-      if (v != a && v != b) o[k++] = v;
-    if (orient3d(m.x[a], m.x[b], m.x[o[0]], m.x[o[1]]) < 0) std::swap(o[0], o[1]);
+    // Every cell is positive, so (a, b, o0, o1) is positive iff it is an even permutation of
+    // the cell's own order: the sign comes from the positions, with no predicate.
+    const Cell& c = m.cells[around[i]];
+    int o[2], k = 0, pos[4] = {-1, -1, -1, -1};  // pos[j]: place of c[j] in (a, b, o0, o1)
+    for (int j = 0; j < 4; ++j) {
+      if (c[j] == a)
+        pos[j] = 0;
+      else if (c[j] == b)
+        pos[j] = 1;
+      else {
+        pos[j] = 2 + k;
+        o[k++] = c[j];
+      }
+    }
+    int inversions = 0;
+    for (int j = 0; j < 4; ++j)
+      for (int l = j + 1; l < 4; ++l) inversions += pos[j] > pos[l];
+    if (inversions % 2) std::swap(o[0], o[1]);
     pairs[i] = {o[0], o[1]};
   }
   std::array<char, kMaxEdgeRing> used{};
