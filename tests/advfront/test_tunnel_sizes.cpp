@@ -1,9 +1,10 @@
-// Tunnel mode at the named sizes of WINGS.md (slow: label validation, about a minute of CPU):
-// coarse (about 8 k nodes) on the wingmesh coarse files and production (about 60 k) on the
-// fine ones, FX-35 and F-Wing, with the checks of tunnel_check.hpp (contract, volume, topology,
-// the quality goals of issue 3). F-Wing production is the case whose last pocket used to stay
-// open (exit 1): it must close. The growth rate is chosen for the node count on each wing, so
-// both wings get the same bounds: within 25 % of the named count.
+// Tunnel mode at the named sizes of WINGS.md and at two other growths (slow: label
+// validation, about two minutes of CPU): coarse (about 8 k nodes) on the wingmesh coarse files
+// and production (about 60 k) on the fine ones, FX-35 and F-Wing, with the checks of
+// tunnel_check.hpp (contract, volume, topology, the quality goals of issue 3). F-Wing
+// production is the case whose last pocket used to stay open (exit 1): it must close. The
+// growth rate is chosen for the node count on each wing, so both wings get the same bounds:
+// within 25 % of the named count.
 #include "tunnel_check.hpp"
 
 BOOST_AUTO_TEST_CASE(fx35_coarse) { tunnel_check::check_wing("fx35-tdt", 0.832, "coarse", "coarse", 6000, 10000); }
@@ -13,4 +14,14 @@ BOOST_AUTO_TEST_CASE(fx35_production) {
 }
 BOOST_AUTO_TEST_CASE(fwing_production) {
   tunnel_check::check_wing("fwing-tdt", 1.2, "fine", "production", 45000, 75000);
+}
+
+// Growths off the named ones, on the fine wings: a front queue in Morton order within classes of
+// area crossed itself on both (exit 1, "face belongs to three cells", after cavity recoveries and
+// pockets handed back to the front); the strictly smallest-first front meshes them.
+BOOST_AUTO_TEST_CASE(fx35_fine_growth_025) {
+  tunnel_check::check_wing("fx35-tdt", 0.832, "fine", "production --growth 0.25", 30000, 50000);
+}
+BOOST_AUTO_TEST_CASE(fwing_fine_growth_018) {
+  tunnel_check::check_wing("fwing-tdt", 1.2, "fine", "production --growth 0.18", 70000, 110000);
 }
