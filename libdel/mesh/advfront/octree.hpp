@@ -62,7 +62,6 @@ class BallOctree {
   void collapse(int node);
   void add_item(int leaf, const Item& it);
   void release_slab(Node& n);
-  [[nodiscard]] const Item* slab_items(const Node& n) const { return pool_.data() + static_cast<std::size_t>(n.slab) * bucket_; }
   [[nodiscard]] Item& item_at(Node& n, int i) {
     return i < bucket_ ? pool_[static_cast<std::size_t>(n.slab) * bucket_ + i] : n.extra[i - bucket_];
   }
