@@ -127,6 +127,31 @@ BOOST_AUTO_TEST_CASE(octree_keeps_coincident_balls_past_its_depth_limit) {
   BOOST_CHECK_EQUAL(tree.size(), 15u);
 }
 
+BOOST_AUTO_TEST_CASE(octree_collapse_into_a_leaf_that_needs_a_new_slab) {
+  // Bucket 4: three balls near the low corner and two near the high one split the root; three
+  // removals leave two balls, and the children merge back into the root while no slab is free,
+  // so the root's new slab grows the pool the merged balls are read from. The balls must come
+  // through intact (positions and radii: each query below finds exactly its own ball).
+  BallOctree tree({Vec3::Zero(), Vec3::Ones()}, 4, 10);
+  const std::vector<Vec3> c{Vec3(0.1, 0.1, 0.1), Vec3(0.2, 0.1, 0.1), Vec3(0.1, 0.2, 0.1), Vec3(0.9, 0.9, 0.9),
+                            Vec3(0.8, 0.9, 0.9)};
+  for (int i = 0; i < 5; ++i) tree.insert(i, c[i], 0.01);
+  for (int i : {0, 1, 3}) tree.remove(i);
+  BOOST_CHECK_EQUAL(tree.size(), 2u);
+  for (int i : {2, 4}) {
+    std::vector<int> got;
+    tree.query(c[i] - Vec3::Constant(0.005), c[i] + Vec3::Constant(0.005), got);
+    BOOST_CHECK_EQUAL(got.size(), 1u);
+    if (!got.empty()) BOOST_CHECK_EQUAL(got[0], i);
+  }
+  // Inserting again splits the root once more: the merged balls must be routed by their centres.
+  for (int i = 5; i < 9; ++i) tree.insert(i, Vec3(0.6, 0.6, 0.1 * i), 0.0);
+  std::vector<int> got;
+  tree.query(Vec3::Zero(), Vec3::Constant(0.3), got);
+  BOOST_CHECK_EQUAL(got.size(), 1u);
+  if (!got.empty()) BOOST_CHECK_EQUAL(got[0], 2);
+}
+
 BOOST_AUTO_TEST_CASE(key_map_matches_unordered_map) {
   // Random emplace / erase / find on a small key range (many collisions, many erased slots,
   // several rehashes), every answer compared with std::unordered_map.

@@ -56,7 +56,7 @@ void BallOctree::sync(int k) {
   r.count[lane] = n.count;
 }
 
-void BallOctree::add_item(int k, const Item& it) {
+void BallOctree::add_item(int k, Item it) {
   Node& n = nodes_[k];
   if (n.count < bucket_) {
     if (n.slab < 0) {

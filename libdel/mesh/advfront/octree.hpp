@@ -60,7 +60,8 @@ class BallOctree {
   /// Makes `node` a leaf again, upwards, while its children are leaves with at most half a
   /// bucket of balls together.
   void collapse(int node);
-  void add_item(int leaf, const Item& it);
+  // By value: `it` may be read from pool_, which a new slab for `leaf` reallocates.
+  void add_item(int leaf, Item it);
   void release_slab(Node& n);
   [[nodiscard]] Item& item_at(Node& n, int i) {
     return i < bucket_ ? pool_[static_cast<std::size_t>(n.slab) * bucket_ + i] : n.extra[i - bucket_];
