@@ -690,7 +690,7 @@ class Mesher {
         // The cones must be positive (exact) and, while the budget lasts, not flat: a flat
         // cone is a sliver no later pass can remove when its face is an input triangle.
         const double q_need = round < kMaxPocketRounds / 3 ? 0.15 : (round < 2 * kMaxPocketRounds / 3 ? 0.04 : 0.0);
-        std::vector<int> bad, enclosed;
+        std::vector<int> bad, enclosed, crossing;
         bool bad_boundary = false, all_visible = true;
         for (int f : pocket) {
           const Tri& v = faces_[f].v;
@@ -704,7 +704,22 @@ class Mesher {
           if (boundary_face_.count(face_key(v[0], v[1], v[2]))) bad_boundary = true;
           else bad.push_back(f);
         }
-        if (all_visible && ((bad.empty() && !bad_boundary) || removals > max_removals)) {
+        // p sees the whole pocket and no node is in a cone, so the cones fill it, unless a
+        // piece of front lies across it with all its nodes on the pocket (a tet touching it at
+        // its corners): no node test sees that, only the faces' own crossing tests.
+        if (all_visible && enclosed.empty() && ((bad.empty() && !bad_boundary) || removals > max_removals))
+          for (int f : pocket)
+            if (const int g = cone_crosses_front(f, p); g >= 0) {
+              if (std::find(pocket.begin(), pocket.end(), g) == pocket.end()) {
+                crossing.push_back(g);
+              } else if (boundary_face_.count(face_key(faces_[f].v[0], faces_[f].v[1], faces_[f].v[2]))) {
+                bad_boundary = true;
+              } else {
+                bad.push_back(f);
+              }
+            }
+        if (all_visible && crossing.empty() &&
+            ((bad.empty() && !bad_boundary) || (removals > max_removals && enclosed.empty()))) {
           const int id = add_node(p);
           for (int f : pocket) {
             const Tri v = faces_[f].v;
@@ -718,11 +733,12 @@ class Mesher {
         if (removals > max_removals) break;
         // An input face in the way cannot go: grow the pocket at all its other faces instead,
         // which moves the view point.
-        if (bad.empty())
+        if (bad.empty() && crossing.empty())
           for (int f : pocket)
             if (!boundary_face_.count(face_key(faces_[f].v[0], faces_[f].v[1], faces_[f].v[2]))) bad.push_back(f);
         std::vector<int> touched;
         int keep = -1;
+        const int first_new = static_cast<int>(faces_.size());
         // Front pieces inside the pocket: their tetrahedra go, so they join it.
         for (int n : enclosed)
           while (!node_tets_[n].empty()) {
@@ -733,6 +749,16 @@ class Mesher {
             ++removals;
             if (faces_.size() > before) keep = static_cast<int>(before);
           }
+        // A piece of front across the pocket: the tetrahedra behind its faces go, a few at each
+        // round, until nothing crosses the cones (an input face stays: the pocket grows instead).
+        for (int g : crossing) {
+          if (!faces_[g].alive) continue;
+          const int c = tet_behind(g);
+          if (c < 0) continue;
+          for (int k : tets_[c]) touched.push_back(k);
+          remove_tet(c);
+          ++removals;
+        }
         for (int f : bad) {
           if (!faces_[f].alive) continue;
           const int c = tet_behind(f);
@@ -745,6 +771,14 @@ class Mesher {
         }
         remove_islands(touched);
         drop_orphans(touched);
+        // The seed of the grown pocket must be alive: a later removal or an island can close
+        // the face it was, and a pocket grown from a dead face covers meshed space (its cone
+        // opens a face instead of closing one; the front then crosses itself).
+        if (keep >= 0 && !faces_[keep].alive) {
+          keep = -1;
+          for (int f = first_new; f < static_cast<int>(faces_.size()) && keep < 0; ++f)
+            if (faces_[f].alive) keep = f;
+        }
         if (keep < 0)
           for (int f : pocket)
             if (faces_[f].alive) keep = f;
@@ -806,6 +840,7 @@ class Mesher {
 
   // The live front faces joined to `seed` by shared edges (breadth first, deterministic).
   std::vector<int> pocket_of(int seed) const {
+    DEL_CHECK(faces_[seed].alive, "pocket seeded from closed face " << seed);
     std::vector<int> out{seed};
     std::unordered_set<int> seen{seed};
     for (std::size_t i = 0; i < out.size(); ++i) {
@@ -868,6 +903,31 @@ class Mesher {
     for (int n : near_)
       if (n != v[0] && n != v[1] && n != v[2] && in_closed_tet(x_[v[0]], x_[v[1]], x_[v[2]], p, x_[n])) return n;
     return -1;
+  }
+
+  // The first front face (other than f) that the cone (pocket face f, p) crosses, or -1.
+  // Exact tests on its three side faces, with p staged as a node for them.
+  int cone_crosses_front(int f, const Vec3& p) {
+    const Tri v = faces_[f].v;
+    const Vec3 lo = x_[v[0]].cwiseMin(x_[v[1]]).cwiseMin(x_[v[2]]).cwiseMin(p);
+    const Vec3 hi = x_[v[0]].cwiseMax(x_[v[1]]).cwiseMax(x_[v[2]]).cwiseMax(p);
+    near_.clear();
+    face_tree_.query(lo, hi, near_);
+    x_.push_back(p);
+    const int P = static_cast<int>(x_.size()) - 1;
+    const int sides[3][3] = {{v[0], v[1], P}, {v[1], v[2], P}, {v[2], v[0], P}};
+    int hit = -1;
+    for (std::size_t i = 0; i < near_.size() && hit < 0; ++i) {
+      const int g = near_[i];
+      if (g == f) continue;
+      for (const auto& sd : sides)
+        if (triangles_conflict(faces_[g].v.data(), sd, x_)) {
+          hit = g;
+          break;
+        }
+    }
+    x_.pop_back();
+    return hit;
   }
 
   bool on_boundary_face(int c) const {
