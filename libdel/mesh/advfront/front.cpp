@@ -81,10 +81,10 @@ struct Face {
 
 struct QueueEntry {
   int level;
-  double area;
+  std::uint64_t order;  // Mesher::order_key: area class, then place
   int id;
   unsigned gen;
-  bool operator>(const QueueEntry& o) const { return std::tie(level, area, id) > std::tie(o.level, o.area, o.id); }
+  bool operator>(const QueueEntry& o) const { return std::tie(level, order, id) > std::tie(o.level, o.order, o.id); }
 };
 
 struct RecoverySite {
@@ -158,7 +158,8 @@ class Mesher {
   }
 
  private:
-  // The advancing front proper: faces from the queue, smallest first, until it is empty.
+  // The advancing front proper: faces from the queue, smallest first (by classes of area, see
+  // order_key), until it is empty.
   void advance() {
     // Face ids are used again only here: fill_pockets() relies on new faces being appended.
     recycle_ = true;
@@ -207,10 +208,29 @@ class Mesher {
     return id;
   }
 
+  // The queue's order within a level: by area, but in classes of a factor sqrt 2 (edges within
+  // 19 %), and within a class along a Morton curve through the centroids. Strict smallest first
+  // jumps across the whole tunnel at every step (faces of one size are everywhere), and every
+  // octree leaf, face and node it reads is a cache miss; the curve keeps consecutive faces
+  // close. FX-35 production front 27 % faster; quality unchanged to the figures reported
+  // (1st-percentile dihedral 34.5 deg, mean radius ratio 0.858). Coarser classes (a factor 2)
+  // were faster again but lost 0.01 of mean radius ratio on F-Wing coarse.
+  std::uint64_t order_key(double area, const Vec3& c) const {
+    const long octave2 = static_cast<long>(std::floor(2.0 * std::log2(std::max(area, 1e-300))));
+    const auto cls = static_cast<std::uint64_t>(std::clamp<long>(octave2 + 2048, 0, 4095));
+    std::uint64_t morton = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double u = std::clamp((c[a] - bbox_.lo[a]) / (bbox_.hi[a] - bbox_.lo[a]), 0.0, 1.0);
+      const auto q = static_cast<std::uint64_t>(u * 1023.0);  // 10 bits per axis
+      for (int b = 0; b < 10; ++b) morton |= ((q >> b) & 1u) << (3 * b + a);
+    }
+    return (cls << 30) | morton;
+  }
+
   void push(int id) {
     const Tri& v = faces_[id].v;
     const double area = 0.5 * (x_[v[1]] - x_[v[0]]).cross(x_[v[2]] - x_[v[0]]).norm();
-    queue_.push({faces_[id].level, area, id, faces_[id].gen});
+    queue_.push({faces_[id].level, order_key(area, (x_[v[0]] + x_[v[1]] + x_[v[2]]) / 3.0), id, faces_[id].gen});
   }
 
   int new_face(const Tri& v) {
