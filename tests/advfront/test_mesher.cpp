@@ -42,11 +42,11 @@ BOOST_AUTO_TEST_CASE(cube_fills_its_volume) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 1.0, 1e-10);
   // Quality: a uniform size field inside a cube is the easy case; with edge removal and
   // smoothing no cell is under 20 degrees and the 1st percentile is above the 25 degrees of
-  // issue 3 (measured 31.1 and 33.2 deg).
+  // issue 3 (measured 28.2 and 30.8 deg).
   BOOST_CHECK_GT(r.quality.min_dihedral, 20 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
   // Mean radius ratio: most of these ~700 cells touch the structured wall grid (right
-  // triangles), which caps them near 0.8 (measured 0.798); 0.77 is the bound.
+  // triangles), which caps them near 0.8 (measured 0.789); 0.77 is the bound.
   BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.77);
 }
 
@@ -61,8 +61,8 @@ BOOST_AUTO_TEST_CASE(sphere_in_box) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 8.0 - body, 1e-10);
   BOOST_CHECK(body > 0.9 * 4.0 / 3.0 * M_PI * 0.064 && body < 4.0 / 3.0 * M_PI * 0.064);  // inscribed polyhedron
   // Graded from the sphere (size ~0.08) to the box (0.4): the gradation costs some quality at
-  // the worst cell (measured 20.9 deg; bound 12), not in the bulk: the goals of issue 3,
-  // p1 >= 25 deg and mean radius ratio >= 0.80 (measured 28.6 deg, 0.824).
+  // the worst cell (measured 20.8 deg; bound 12), not in the bulk: the goals of issue 3,
+  // p1 >= 25 deg and mean radius ratio >= 0.80 (measured 29.2 deg, 0.824).
   BOOST_CHECK_GT(r.quality.min_dihedral, 12 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
   BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.80);
@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(thin_plate_with_sharp_edges) {
   // The skins are 2 % thick and meet at sharp edges, and the caps are strips as thin as the
   // section (triangles 0.1 long and at most 0.04 high; next to the sharp edges 0.0144 high,
   // angles of 8 deg): cells there are squeezed by the input, so the bounds are looser than for
-  // the cube (measured: worst 10.2 deg, p1 23.2 deg, mean radius ratio 0.817).
+  // the cube (measured: worst 9.9 deg, p1 22.6 deg, mean radius ratio 0.813).
   BOOST_CHECK_GT(r.quality.min_dihedral, 5 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 20 * kDeg);
   BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.78);
