@@ -727,10 +727,14 @@ class Mesher {
         // p sees the whole pocket and no node is in a cone, so the cones fill it, unless a
         // piece of front lies across it with all its nodes on the pocket (a tet touching it at
         // its corners): no node test sees that, only the faces' own crossing tests.
+        bool cones_cross = false;  // then no fill, even past the removal budget
         if (all_visible && enclosed.empty() && ((bad.empty() && !bad_boundary) || removals > max_removals))
           for (int f : pocket)
             if (const int g = cone_crosses_front(f, p); g >= 0) {
-              if (std::find(pocket.begin(), pocket.end(), g) == pocket.end()) {
+              cones_cross = true;
+              const Tri& gv = faces_[g].v;
+              if (std::find(pocket.begin(), pocket.end(), g) == pocket.end() &&
+                  !boundary_face_.count(face_key(gv[0], gv[1], gv[2]))) {
                 crossing.push_back(g);
               } else if (boundary_face_.count(face_key(faces_[f].v[0], faces_[f].v[1], faces_[f].v[2]))) {
                 bad_boundary = true;
@@ -738,7 +742,7 @@ class Mesher {
                 bad.push_back(f);
               }
             }
-        if (all_visible && crossing.empty() &&
+        if (all_visible && !cones_cross &&
             ((bad.empty() && !bad_boundary) || (removals > max_removals && enclosed.empty()))) {
           const int id = add_node(p);
           for (int f : pocket) {
@@ -770,7 +774,8 @@ class Mesher {
             if (faces_.size() > before) keep = static_cast<int>(before);
           }
         // A piece of front across the pocket: the tetrahedra behind its faces go, a few at each
-        // round, until nothing crosses the cones (an input face stays: the pocket grows instead).
+        // round, until nothing crosses the cones (an input face in the way is handled above: the
+        // pocket grows at the face whose cone meets it).
         for (int g : crossing) {
           if (!faces_[g].alive) continue;
           const int c = tet_behind(g);
