@@ -8,6 +8,8 @@ target_compile_definitions(del_test_main PUBLIC BOOST_TEST_DYN_LINK)
 # del_add_test(<name> LABEL <unit|cli|validation> SOURCES <files...> [LIBS <del_x...>] [TIMEOUT s])
 # LIBS names the libdel libraries the test needs (default: all of libdel). Programs a `cli` test
 # runs are found in DEL_BIN_DIR; name them in DEPENDS so they are built first.
+set(DEL_TEST_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's timeout (sanitizer builds)")
+
 function(del_add_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS;DEPENDS" ${ARGN})
   if(NOT T_LIBS)
@@ -24,6 +26,8 @@ function(del_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # Instrumented builds (Makefile.runs sanitize) run some tests 20-30x slower.
+  math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${DEL_TEST_TIMEOUT_SCALE}")
   set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT})
 endfunction()
 
