@@ -259,6 +259,9 @@ class Mesher {
     for (int k = 0; k < 3; ++k) node_faces_[v[k]].push_back(id);
     face_tree_.insert(id, c, r);
     push(id);
+#ifdef ADVFRONT_PARANOID
+    check_new_face(id);
+#endif
     return id;
   }
 
@@ -288,9 +291,6 @@ class Mesher {
   /// Adds a tet; `from` is the front face it was built on (or -1), whose background size
   /// bounds the sizes of the new faces (h is g-Lipschitz).
   void add_tet(const Tet& t, int from = -1) {
-#ifdef ADVFRONT_PARANOID
-    check_front_near(t);
-#endif
     double from_size = -1;
     Vec3 from_centre = Vec3::Zero();
     if (from >= 0 && faces_[from].size >= 0) {
@@ -389,19 +389,20 @@ class Mesher {
   }
 
 #ifdef ADVFRONT_PARANOID
-  // Debug builds: the front must never cross itself. Checks the faces near a tet after adding.
-  void check_front_near(const Tet& t) {
+  // Debug builds (-DADVFRONT_PARANOID): the front must never cross itself. Each new face is
+  // tested exactly against the live faces near it when it is made, which names the step that
+  // first breaks the front (a crossing needs a new face; nodes do not move here). About twice
+  // the normal run time.
+  void check_new_face(int id) {
+    const Tri& v = faces_[id].v;
     std::vector<int> nf;
-    Vec3 lo = x_[t[0]], hi = x_[t[0]];
-    for (int k : t) { lo = lo.cwiseMin(x_[k]); hi = hi.cwiseMax(x_[k]); }
-    const Vec3 pad = hi - lo;
-    face_tree_.query(lo - pad, hi + pad, nf);
-    for (std::size_t i = 0; i < nf.size(); ++i)
-      for (std::size_t j = i + 1; j < nf.size(); ++j)
-        if (triangles_conflict(faces_[nf[i]].v.data(), faces_[nf[j]].v.data(), x_)) {
-          fprintf(stderr, "PARANOID: front faces %d and %d cross before adding tet %d %d %d %d (tets %zu)\n", nf[i], nf[j], t[0], t[1], t[2], t[3], tets_.size());
-          abort();
-        }
+    face_tree_.query(x_[v[0]].cwiseMin(x_[v[1]]).cwiseMin(x_[v[2]]), x_[v[0]].cwiseMax(x_[v[1]]).cwiseMax(x_[v[2]]), nf);
+    for (int g : nf)
+      if (g != id && triangles_conflict(faces_[g].v.data(), v.data(), x_)) {
+        fprintf(stderr, "PARANOID: new front face %d (%d %d %d) crosses front face %d (%d %d %d); %zu tets, %ld recoveries, %ld pockets filled\n",
+                id, v[0], v[1], v[2], g, faces_[g].v[0], faces_[g].v[1], faces_[g].v[2], tets_.size(), recoveries_, pockets_filled_);
+        abort();
+      }
   }
 #endif
   // Tally of why candidates were refused (reported when the mesher gives up).
