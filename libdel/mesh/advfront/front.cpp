@@ -722,7 +722,7 @@ class Mesher {
             if (inside < 0) continue;
             enclosed.push_back(inside);
           }
-          if (boundary_face_.count(face_key(v[0], v[1], v[2]))) bad_boundary = true;
+          if (is_input_face(v)) bad_boundary = true;
           else bad.push_back(f);
         }
         // p sees the whole pocket and no node is in a cone, so the cones fill it, unless a
@@ -733,11 +733,9 @@ class Mesher {
           for (int f : pocket)
             if (const int g = cone_crosses_front(f, p); g >= 0) {
               cones_cross = true;
-              const Tri& gv = faces_[g].v;
-              if (std::find(pocket.begin(), pocket.end(), g) == pocket.end() &&
-                  !boundary_face_.count(face_key(gv[0], gv[1], gv[2]))) {
+              if (std::find(pocket.begin(), pocket.end(), g) == pocket.end() && !is_input_face(faces_[g].v)) {
                 crossing.push_back(g);
-              } else if (boundary_face_.count(face_key(faces_[f].v[0], faces_[f].v[1], faces_[f].v[2]))) {
+              } else if (is_input_face(faces_[f].v)) {
                 bad_boundary = true;
               } else {
                 bad.push_back(f);
@@ -760,7 +758,7 @@ class Mesher {
         // which moves the view point.
         if (bad.empty() && crossing.empty())
           for (int f : pocket)
-            if (!boundary_face_.count(face_key(faces_[f].v[0], faces_[f].v[1], faces_[f].v[2]))) bad.push_back(f);
+            if (!is_input_face(faces_[f].v)) bad.push_back(f);
         std::vector<int> touched;
         int keep = -1;
         const int first_new = static_cast<int>(faces_.size());
@@ -819,7 +817,7 @@ class Mesher {
         int nb = 0, seen = 0;
         const Vec3 p = view_point(x_, tris);
         for (const Tri& t : tris) {
-          nb += static_cast<int>(boundary_face_.count(face_key(t[0], t[1], t[2])));
+          nb += static_cast<int>(is_input_face(t));
           seen += orient3d(x_[t[0]], x_[t[1]], x_[t[2]], p) > 0;
         }
         const Tri v0 = tris.front();
@@ -956,10 +954,13 @@ class Mesher {
     return hit;
   }
 
+  // Is the triangle (either orientation) one of the input surface's?
+  bool is_input_face(const Tri& v) const { return boundary_face_.count(face_key(v[0], v[1], v[2])) > 0; }
+
   bool on_boundary_face(int c) const {
     const Tet& t = tets_[c];
     for (const auto& lf : kOutFace)
-      if (boundary_face_.count(face_key(t[lf[0]], t[lf[1]], t[lf[2]]))) return true;
+      if (is_input_face({t[lf[0]], t[lf[1]], t[lf[2]]})) return true;
     return false;
   }
 
