@@ -11,9 +11,11 @@
 // A consumer opens a product with the schema it understands and checks lineage between files.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "libdel/io/h5.hpp"
+#include "libdel/io/schemas.hpp"
 
 namespace del::io {
 
@@ -32,6 +34,8 @@ class OutputFile {
  public:
   OutputFile(std::string path, const std::string& schema_name, int schema_version,
              const Provenance& prov);
+  OutputFile(std::string path, const Schema& schema, const Provenance& prov)
+      : OutputFile(std::move(path), schema.name, schema.version, prov) {}
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
   ~OutputFile();
@@ -55,6 +59,7 @@ class OutputFile {
 class InputFile {
  public:
   InputFile(std::string path, const std::string& schema_name, int max_version);
+  InputFile(std::string path, const Schema& schema) : InputFile(std::move(path), schema.name, schema.version) {}
 
   [[nodiscard]] const h5::Group& root() const { return file_.root(); }
   [[nodiscard]] const std::string& path() const { return path_; }
