@@ -15,6 +15,9 @@
 // filled from that point (star_fill.hpp); a pocket that does not become star-shaped is handed
 // back to the front, a few times, with another perturbation and more recoveries. The mesher therefore ends with a valid mesh or a
 // del::Error (Exit::compute) naming the place, never a hang.
+// The parts: front_state.hpp (the nodes, tetrahedra and front faces and the operations that
+// keep them consistent), candidate_check.hpp (is a tetrahedron acceptable), pocket_fill.hpp
+// (the fill at the end); front.cpp holds the policy that drives them.
 #include <array>
 #include <string>
 #include <vector>
@@ -30,6 +33,10 @@ struct FrontOptions {
   long max_nodes = 2'000'000;     ///< hard cap while meshing (a packing key needs < 2^21)
   int max_recoveries = 5;        ///< cavity recoveries; later stuck faces are parked for the pocket fill
   std::string debug_path;         ///< legacy VTK of the failing neighbourhood ("" = none)
+  /// Tests every new front face exactly against the live faces near it when it is made (about
+  /// twice the run time): a front that crosses itself ends in del::Error(compute) naming the
+  /// first step that broke it, with the neighbourhood in debug_path (front_state.hpp).
+  bool paranoid = false;
 };
 
 struct TetMesh {

@@ -40,6 +40,7 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
   FrontOptions fo;
   fo.max_nodes = std::min<long>(2 * opt.max_nodes + 1000, (1L << 21) - 1);
   fo.debug_path = opt.debug_path;
+  fo.paranoid = opt.paranoid;
   res.mesh = advance_front(s, size, fo, log, &res.front);
   res.seconds_front = res.front.seconds;
   {

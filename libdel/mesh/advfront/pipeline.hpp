@@ -20,6 +20,7 @@ struct MesherOptions {
   long max_nodes = 1'000'000;       ///< refuse (Exit 3) a job estimated to need more nodes
   int improve_passes = 3;           ///< smoothing + swapping rounds
   std::string debug_path;           ///< VTK neighbourhood written on a meshing failure
+  bool paranoid = false;            ///< FrontOptions::paranoid
 };
 
 struct MeshResult {
