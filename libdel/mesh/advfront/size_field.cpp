@@ -10,9 +10,11 @@ namespace del::advfront {
 SizeField::SizeField(std::vector<Eigen::Vector3d> points, std::vector<double> sizes, double growth,
                      double h_max)
     : growth_(growth), h_max_(h_max) {
-  DEL_REQUIRE(!points.empty() && points.size() == sizes.size(), "size field needs one size per point");
-  DEL_REQUIRE(growth > 0, "size growth rate must be positive, got " << growth);
-  DEL_REQUIRE(h_max > 0, "maximum size must be positive, got " << h_max);
+  // The callers build the points and sizes and check the user's growth and largest size
+  // (run_advfront.cpp): a violation here is a bug, not bad input.
+  DEL_CHECK(!points.empty() && points.size() == sizes.size(), "internal error: size field needs one size per point");
+  DEL_CHECK(growth > 0, "internal error: size growth rate must be positive, got " << growth);
+  DEL_CHECK(h_max > 0, "internal error: maximum size must be positive, got " << h_max);
   // Sort (point, size) together through the kd-tree build.
   pts_ = std::move(points);
   h_ = std::move(sizes);
