@@ -1,5 +1,5 @@
 #pragma once
-// Writes the product mesh.h5 (schema del.mesh/1, docs/mesh.md) and its XDMF companion.
+// Writes the product mesh.h5 (io::schema::mesh, docs/mesh.md) and its XDMF companion.
 #include <string>
 
 #include "libdel/io/product.hpp"
@@ -7,9 +7,6 @@
 #include "libdel/mesh/advfront/topology.hpp"
 
 namespace del::advfront {
-
-inline constexpr const char* kMeshSchema = "del.mesh";
-inline constexpr int kMeshVersion = 1;
 
 struct MeshInfo {
   int n_fixed_nodes = 0;        ///< leading node block kept in input order

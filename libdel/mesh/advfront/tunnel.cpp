@@ -129,7 +129,7 @@ struct Wall {
 }  // namespace
 
 TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt, const Resolution& res,
-                             double h_max_override, const Log& log) {
+                             std::optional<double> h_max, const Log& log) {
   const auto& root = wing.root();
   const auto planform = root.open_group("planform");
   const double cr = planform.attr_double("root_chord");
@@ -147,7 +147,7 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
   TunnelSurface out;
   out.root_chord = cr;
   out.n_wing_nodes = nw;
-  out.h_max = (h_max_override > 0 ? h_max_override : res.h_max_chords * cr);
+  out.h_max = h_max.value_or(res.h_max_chords * cr);
   const double lo[3] = {opt.box_x[0] * cr, 0.0, opt.box_z[0] * cr};
   const double hi[3] = {opt.box_x[1] * cr, std::ceil(opt.y_factor * semispan / cr - 1e-9) * cr, opt.box_z[1] * cr};
   DEL_REQUIRE(lo[0] < hi[0] && lo[2] < hi[2] && hi[1] > semispan,
@@ -186,12 +186,12 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
     hw[i] = hsum[i] / hcnt[i];
   }
   out.growth = res.growth;
-  if (res.target_nodes > 0) {
+  if (res.target_nodes) {
     std::vector<std::array<int, 3>> wt(ntw);
     for (int t = 0; t < ntw; ++t) wt[t] = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
-    out.growth = growth_for_target(x, hw, wt, lo, hi, out.h_max, res.growth, res.target_nodes, log);
+    out.growth = growth_for_target(x, hw, wt, lo, hi, out.h_max, res.growth, *res.target_nodes, log);
     std::ostringstream os;
-    os << "resolution " << res.name << ": growth " << out.growth << " (chosen for about " << res.target_nodes << " nodes)";
+    os << "resolution " << res.name << ": growth " << out.growth << " (chosen for about " << *res.target_nodes << " nodes)";
     log.note(os.str());
   }
   const SizeField size(std::vector<Vec3>(x.begin(), x.end()), hw, out.growth, out.h_max);

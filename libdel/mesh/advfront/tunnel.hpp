@@ -4,6 +4,7 @@
 // box faces are meshed in 2-D with sizes graded from the wing, and the root wall y = 0 gets a
 // hole whose edges are exactly the wing's root-loop edges.
 #include <array>
+#include <optional>
 #include <string>
 
 #include "libdel/core/log.hpp"
@@ -19,7 +20,7 @@ struct Resolution {
   std::string name;
   double growth;        ///< size growth rate (1), nominal
   double h_max_chords;  ///< largest edge, root chords
-  long target_nodes;    ///< node count the growth is chosen for in tunnel mode; 0: keep `growth`
+  std::optional<long> target_nodes;  ///< node count the growth is chosen for in tunnel mode; none: keep `growth`
 };
 /// tiny (~1.3 k nodes), coarse (~8 k), production (~60 k); exit 3 for another name.
 Resolution resolution_named(const std::string& name);
@@ -38,8 +39,8 @@ struct TunnelSurface {
   double growth = 0;     ///< the growth rate the walls were sized with (for the volume too)
 };
 
-/// Builds the closed tagged tunnel surface. h_max_override > 0 replaces the resolution's.
+/// Builds the closed tagged tunnel surface. `h_max`, when given (m), replaces the resolution's.
 TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt, const Resolution& res,
-                             double h_max_override, const Log& log);
+                             std::optional<double> h_max, const Log& log);
 
 }  // namespace del::advfront
