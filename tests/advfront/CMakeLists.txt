@@ -3,3 +3,4 @@ del_add_test(advfront_cli LABEL cli SOURCES test_cli.cpp LIBS del_advfront DEPEN
 del_add_test(advfront_tunnel LABEL cli SOURCES test_tunnel.cpp LIBS del_io DEPENDS advfront wingmesh TIMEOUT 120)
 del_add_test(advfront_parts LABEL unit SOURCES test_parts.cpp LIBS del_advfront TIMEOUT 60)
 del_add_test(advfront_tunnel_sizes LABEL validation SOURCES test_tunnel_sizes.cpp LIBS del_io DEPENDS advfront wingmesh TIMEOUT 1200)
+del_add_test(advfront_front_parts LABEL unit SOURCES test_front_parts.cpp LIBS del_advfront TIMEOUT 60)
