@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(surface_mode_writes_the_documented_mesh) {
   BOOST_REQUIRE_EQUAL(r.code, 0);
   BOOST_CHECK(r.out.find("min dihedral") != std::string::npos);  // the quality report is printed
   BOOST_CHECK(fs::exists(d.file("mesh.xdmf")));
-  del::io::InputFile m(d.file("mesh.h5"), "del.mesh", 1);
+  del::io::InputFile m(d.file("mesh.h5"), del::io::schema::mesh);
   const auto& root = m.root();
   const auto nodes = root.read<double>("nodes", {0, 3});
   const auto bfaces = root.read<std::int32_t>("boundary/faces", {static_cast<std::uint64_t>(s.tris.rows()), 3});
@@ -127,7 +127,7 @@ BOOST_AUTO_TEST_CASE(surface_mode_writes_the_documented_mesh) {
   write_gmsh(s, d.file("box.msh"));
   const auto r2 = run("--surface " + d.file("box.msh") + " -o " + d.file("mesh2.h5"), d);
   BOOST_REQUIRE_EQUAL(r2.code, 0);
-  del::io::InputFile m2(d.file("mesh2.h5"), "del.mesh", 1);
+  del::io::InputFile m2(d.file("mesh2.h5"), del::io::schema::mesh);
   BOOST_CHECK(m2.root().read<double>("nodes") == nodes);
   BOOST_CHECK(m2.root().read<std::int32_t>("tets") == root.read<std::int32_t>("tets"));
   BOOST_CHECK(m2.root().read<std::int32_t>("faces") == root.read<std::int32_t>("faces"));
@@ -145,7 +145,7 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_no_mesh) {
   BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
   // A wing file of the wrong schema.
   {
-    del::io::OutputFile f(d.file("notwing.h5"), "del.modes", 1, {"test", "test", ""});
+    del::io::OutputFile f(d.file("notwing.h5"), del::io::schema::modes, {"test", "test", ""});
     f.commit();
   }
   r = run(d.file("notwing.h5") + " -o " + d.file("mesh.h5"), d);
@@ -157,4 +157,31 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_no_mesh) {
   BOOST_CHECK_EQUAL(r.code, 3);
   BOOST_CHECK(r.out.find("--max-nodes") != std::string::npos);
   BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
+}
+
+BOOST_AUTO_TEST_CASE(paranoid_checks_change_no_mesh) {
+  // --paranoid tests every new front face against its neighbours; on a sound front it finds
+  // nothing and the mesh is the same.
+  TempDir d;
+  del::advfront::write_medit(fixtures::sphere_in_box(0.5, 1), d.file("box.mesh"));
+  const auto plain = run("--surface " + d.file("box.mesh") + " -o " + d.file("plain.h5"), d);
+  const auto paranoid = run("--surface " + d.file("box.mesh") + " --paranoid -o " + d.file("paranoid.h5"), d);
+  BOOST_REQUIRE_EQUAL(plain.code, 0);
+  BOOST_REQUIRE_EQUAL(paranoid.code, 0);
+  del::io::InputFile a(d.file("plain.h5"), del::io::schema::mesh), b(d.file("paranoid.h5"), del::io::schema::mesh);
+  BOOST_CHECK(a.root().read<double>("nodes") == b.root().read<double>("nodes"));
+  BOOST_CHECK(a.root().read<std::int32_t>("tets") == b.root().read<std::int32_t>("tets"));
+}
+
+BOOST_AUTO_TEST_CASE(sizes_given_must_be_positive) {
+  // A --growth or --h-max that is given is used, so one <= 0 is bad input (exit 3), not a
+  // silent "not given".
+  TempDir d;
+  del::advfront::write_medit(fixtures::cube(0.5), d.file("cube.mesh"));
+  for (const std::string bad : {"--growth 0", "--growth -0.2", "--h-max 0"}) {
+    const auto r = run("--surface " + d.file("cube.mesh") + " " + bad + " -o " + d.file("mesh.h5"), d);
+    BOOST_CHECK_EQUAL(r.code, 3);
+    BOOST_CHECK_MESSAGE(r.out.find(bad.substr(0, bad.find(' '))) != std::string::npos, r.out);
+    BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
+  }
 }

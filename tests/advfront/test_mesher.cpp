@@ -21,6 +21,14 @@ MeshResult run(Surface s, Surface* oriented = nullptr, MesherOptions mo = {}) {
   return r;
 }
 
+// The figures the quality bounds below are checked against, as measured by this run.
+void print_measured(const std::string& name, const MeshResult& r) {
+  BOOST_TEST_MESSAGE(name << " measured: worst dihedral " << r.quality.min_dihedral / kDeg << " deg, 1st percentile "
+                          << r.quality.p1_min_dihedral / kDeg << " deg, mean radius ratio "
+                          << r.quality.mean_radius_ratio << "; " << r.mesh.nodes.size() << " nodes, "
+                          << r.mesh.tets.size() << " tets");
+}
+
 void expect_bad(Surface s, const std::string& words) {
   try {
     mesh_domain(s, static_cast<int>(s.nodes.rows()), {}, quiet_log);
@@ -42,11 +50,12 @@ BOOST_AUTO_TEST_CASE(cube_fills_its_volume) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 1.0, 1e-10);
   // Quality: a uniform size field inside a cube is the easy case; with edge removal and
   // smoothing no cell is under 20 degrees and the 1st percentile is above the 25 degrees of
-  // issue 3 (measured 28.2 and 30.8 deg).
+  // issue 3.
+  print_measured("cube", r);
   BOOST_CHECK_GT(r.quality.min_dihedral, 20 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
   // Mean radius ratio: most of these ~700 cells touch the structured wall grid (right
-  // triangles), which caps them near 0.8 (measured 0.789); 0.77 is the bound.
+  // triangles), which caps them near 0.8; 0.77 is the bound.
   BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.77);
 }
 
@@ -61,8 +70,9 @@ BOOST_AUTO_TEST_CASE(sphere_in_box) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 8.0 - body, 1e-10);
   BOOST_CHECK(body > 0.9 * 4.0 / 3.0 * M_PI * 0.064 && body < 4.0 / 3.0 * M_PI * 0.064);  // inscribed polyhedron
   // Graded from the sphere (size ~0.08) to the box (0.4): the gradation costs some quality at
-  // the worst cell (measured 20.8 deg; bound 12), not in the bulk: the goals of issue 3,
-  // p1 >= 25 deg and mean radius ratio >= 0.80 (measured 29.2 deg, 0.824).
+  // the worst cell (bound 12 deg), not in the bulk: the goals of issue 3, p1 >= 25 deg and
+  // mean radius ratio >= 0.80.
+  print_measured("sphere in box", r);
   BOOST_CHECK_GT(r.quality.min_dihedral, 12 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
   BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.80);
@@ -78,7 +88,8 @@ BOOST_AUTO_TEST_CASE(thin_plate_with_sharp_edges) {
   // The skins are 2 % thick and meet at sharp edges, and the caps are strips as thin as the
   // section (triangles 0.1 long and at most 0.04 high; next to the sharp edges 0.0144 high,
   // angles of 8 deg): cells there are squeezed by the input, so the bounds are looser than for
-  // the cube (measured: worst 9.9 deg, p1 22.6 deg, mean radius ratio 0.813).
+  // the cube.
+  print_measured("thin plate", r);
   BOOST_CHECK_GT(r.quality.min_dihedral, 5 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 20 * kDeg);
   BOOST_CHECK_GT(r.quality.mean_radius_ratio, 0.78);

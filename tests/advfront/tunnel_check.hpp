@@ -45,8 +45,8 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
                          ".toml --resolution " + wing_res + " -q -o " + d.file("wing.h5")), 0);
   BOOST_REQUIRE_EQUAL(sh(bin + "/advfront " + d.file("wing.h5") + " --resolution " + mesh_res + " -o " + d.file("mesh.h5") + " > " +
                          d.file("log.txt") + " 2>&1"), 0);
-  del::io::InputFile wing(d.file("wing.h5"), "del.wing", 1);
-  del::io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
+  del::io::InputFile wing(d.file("wing.h5"), del::io::schema::wing);
+  del::io::InputFile mesh(d.file("mesh.h5"), del::io::schema::mesh);
   mesh.require_made_from("wing", wing);
   const auto wn = wing.root().read<double>("surface/nodes", {0, 3});
   const auto wt = wing.root().read<std::int32_t>("surface/tris", {0, 3});
@@ -119,11 +119,15 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
   BOOST_CHECK_EQUAL(chi, 1);
   // Quality: the goals of issue 3, Netgen's class: 1st percentile of the per-cell minimum
   // dihedral at least 25 deg, mean radius ratio at least 0.80, and no cell under 10 deg (none
-  // is forced: the wing triangles of these files have no angle under 25 deg). Measured: tiny
-  // p1 31.5 deg, rr 0.815-0.822, worst 22.6-25.3 deg; coarse 31.7 deg, 0.823, 22.6 deg;
-  // production 34.6 deg, 0.859, 17.6 deg (Netgen ~30 deg and ~0.83, tetgen -q1.2 ~13 deg and
-  // ~0.74 on the same surfaces, docs/mesh.md).
+  // is forced: the wing triangles of these files have no angle under 25 deg). For comparison,
+  // Netgen reaches ~30 deg and ~0.83, tetgen -q1.2 ~13 deg and ~0.74 on the same surfaces
+  // (docs/mesh.md).
   const auto q = mesh.root().open_group("quality");
+  BOOST_TEST_MESSAGE(model << " " << mesh_res << " measured: 1st percentile dihedral "
+                           << q.attr_double("p1_min_dihedral") * 180 / M_PI << " deg, mean radius ratio "
+                           << q.attr_double("mean_radius_ratio") << ", worst dihedral "
+                           << q.attr_double("min_dihedral") * 180 / M_PI << " deg, share under 10 deg "
+                           << q.attr_double("share_under_10deg"));
   BOOST_CHECK_GT(q.attr_double("p1_min_dihedral"), 25.0 * M_PI / 180.0);
   BOOST_CHECK_GT(q.attr_double("mean_radius_ratio"), 0.80);
   BOOST_CHECK_EQUAL(q.attr_double("share_under_10deg"), 0.0);
