@@ -7,11 +7,11 @@
 #include <array>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <queue>
 #include <string>
 #include <tuple>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "libdel/mesh/advfront/geometry.hpp"
