@@ -71,7 +71,7 @@ void run_import(const std::string& volume, const std::string& wing_path, const s
 int main(int argc, char** argv) {
   using namespace del::advfront;
   del::cli::Tool tool("advfront",
-                      "Advancing-front tetrahedral mesh of the air around the wing in the tunnel box (WINGS.md), "
+                      "Advancing-front tetrahedral mesh of the air around the wing in the tunnel box (docs/wings.md), "
                       "or of the domain inside any closed tagged surface. Output: mesh.h5 (del.mesh/1) and an "
                       "XDMF file beside it; the quality report is printed and stored.",
                       "  advfront wing.h5 -o mesh.h5 --resolution coarse\n"

@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per mesh move")->capture_default_str()->group(cg);
   app.add_option("--spring-exponent", co.spring_exponent, "Mesh motion: edge stiffness 1/L^p (Batina 1990: 1); 2 keeps the small cells "
                  "at the wing more rigid, for large wing motions")->capture_default_str()->group(cg);
-  app.add_option("--mesh-update", mesh_update, "Mesh motion: 'stage' (every Runge-Kutta stage, METHOD.md 7) or 'step' (once per step: "
+  app.add_option("--mesh-update", mesh_update, "Mesh motion: 'stage' (every Runge-Kutta stage, docs/method.md 7) or 'step' (once per step: "
                  "midpoint mesh for every stage, interpolated masses; two geometries and one spring move per step instead of five "
                  "and four; docs/coupled-run.md)")->capture_default_str()->group(cg);
   app.add_option("--spring-tolerance", co.spring_tolerance, "Mesh motion: sweep to this relative tolerance instead (0: off)")->capture_default_str()->group(cg);

@@ -1,6 +1,6 @@
 #pragma once
 // Array types for mesh and state data: contiguous, row-major, so that `.data()` is the n x k
-// layout of the HDF5 files (ARCHITECTURE.md "File contract") and rows are cache-friendly.
+// layout of the HDF5 files (docs/architecture.md "File contract") and rows are cache-friendly.
 #include <Eigen/Core>
 #include <cstdint>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Error types shared by the whole toolchain. Every failure a user can cause or meet is a
-// del::Error carrying the exit status the program must return (ARCHITECTURE.md, "Conventions").
+// del::Error carrying the exit status the program must return (docs/architecture.md, "Conventions").
 #include <sstream>
 #include <stdexcept>
 #include <string>

@@ -1,12 +1,12 @@
 #pragma once
-// Aerodynamic nodal forces on the plate (METHOD.md section 5): at each of the 13 points of a
+// Aerodynamic nodal forces on the plate (docs/method.md section 5): at each of the 13 points of a
 // plate triangle the surface pressures are interpolated linearly in the host upper and lower
 // surface triangles; the net load (p_lower - p_upper) acts along the triangle's current unit
 // normal (a follower force) over its current area, and is distributed to the corners by the
 // point's area coordinates (the linear shape functions):
 //     F_i += A w_k L_i,k (p_l,k - p_u,k) n.
 // Summed plate triangle by triangle, point by point, in that fixed order, so every process
-// that holds the whole plate gets bit-identical forces (ARCHITECTURE.md, parallel design).
+// that holds the whole plate gets bit-identical forces (docs/architecture.md, parallel design).
 #include <vector>
 
 #include "libdel/core/arrays.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// DEL surface kinematics (METHOD.md section 5): every wing-surface node rides on its host plate
+// DEL surface kinematics (docs/method.md section 5): every wing-surface node rides on its host plate
 // triangle with fixed area coordinates L_i and offset z0 along the nodes' directors n_d:
 //     r = sum_i L_i (x_i + z0 n_d,i),      r_dot = sum_i L_i (x_dot_i + z0 n_d_dot_i).
 // Pure functions over the plate state; they allocate nothing (outputs are sized by the caller).

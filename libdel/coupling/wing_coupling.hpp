@@ -1,5 +1,5 @@
 #pragma once
-// The fixed coupling data of the DEL method (METHOD.md section 5), computed once at mesh time:
+// The fixed coupling data of the DEL method (docs/method.md section 5), computed once at mesh time:
 //  - every wing-surface node's host plate triangle (the one containing its planform point),
 //    its area coordinates L_i there and its offset z0 from the plate (+ upper, - lower), so that
 //    r = sum_i L_i (x_i + z0 n_d,i) moves the node with the plate;

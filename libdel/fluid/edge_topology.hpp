@@ -10,7 +10,7 @@
 
 namespace del::fluid {
 
-/// What a boundary face tag means to the flow (METHOD.md section 3).
+/// What a boundary face tag means to the flow (docs/method.md section 3).
 enum class BoundaryKind {
   slip_wall,    ///< fixed wall, u.n = 0 (tunnel walls, symmetry planes)
   moving_wall,  ///< wall moving with the mesh, (u - U).n = 0 (wing surface)
@@ -36,7 +36,7 @@ struct BoundaryGroup {
 
 struct EdgeTopology {
   Index n_nodes = 0;
-  /// Nodes 0..n_owned-1 are owned by this rank, the rest are ghosts (ARCHITECTURE.md: owned
+  /// Nodes 0..n_owned-1 are owned by this rank, the rest are ghosts (docs/architecture.md: owned
   /// first, ghosts appended). Serial: n_owned = n_nodes. Norms and reductions count owned only.
   Index n_owned = 0;
   IndexRows<2> edge;          ///< n_e x 2, edge(e,0) < edge(e,1), sorted

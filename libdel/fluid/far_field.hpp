@@ -1,6 +1,6 @@
 #pragma once
 // Characteristic far-field state from the Riemann invariants normal to the boundary
-// (METHOD.md section 3; e.g. Blazek, Computational Fluid Dynamics: Principles and Applications,
+// (docs/method.md section 3; e.g. Blazek, Computational Fluid Dynamics: Principles and Applications,
 // 3rd ed., section 8.4, with the mesh velocity zero at the far field).
 //   R_inf = u_inf.n - 2 a_inf/(gamma-1)  (incoming, carried from outside)
 //   R_i   = u_i.n   + 2 a_i/(gamma-1)    (outgoing, from the interior)

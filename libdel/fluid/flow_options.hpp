@@ -25,7 +25,7 @@ struct FlowOptions {
   /// Eigenvalue ratio of the angle-weighted normal tensor above which a direction is a wall
   /// normal of its own (0.1: creases sharper than ~35 deg are ridges).
   double ridge_ratio = 0.1;
-  /// CFL number lambda of METHOD.md section 2 (dt = lambda * min edge dt). Measured limits
+  /// CFL number lambda of docs/method.md section 2 (dt = lambda * min edge dt). Measured limits
   /// (docs/flow-method.md): consistent mass ~0.8 on a 2-cell-wide tube, 1.3 on an open box;
   /// lumped mass 1.6.
   double cfl = 0.8;

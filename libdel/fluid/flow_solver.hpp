@@ -1,5 +1,5 @@
 #pragma once
-// The five-stage Runge-Kutta flow solver of METHOD.md section 2 on an edge mesh:
+// The five-stage Runge-Kutta flow solver of docs/method.md section 2 on an edge mesh:
 //   W(0) = W[n];  W(k) = M(k)^-1 ( M(0) W(0) - alpha_k dt [Q(W(k-1)) - D(k)] ),  k = 1..5
 //   alpha = 1/4, 1/6, 3/8, 1/2, 1;  D(1) = D(W(0)), D(k >= 2) = D(W(1)).
 // ALE convention: the residual of stage k is evaluated on the mesh (positions, velocities) set
@@ -64,7 +64,7 @@ class FlowSolver {
   /// would leave it (no geometry is computed: the next set_step_mesh replaces it).
   void end_step_mesh(const Points3& x_end, const Points3& u_end);
 
-  /// Global dt = cfl * min_i dt*_i over all ranks (METHOD.md section 2).
+  /// Global dt = cfl * min_i dt*_i over all ranks (docs/method.md section 2).
   [[nodiscard]] double stable_time_step(State& w);
 
   /// One step of the five-stage scheme on the current (fixed) mesh.

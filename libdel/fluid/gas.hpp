@@ -1,6 +1,6 @@
 #pragma once
 // Perfect gas relations and the layout of the conserved variables.
-// W = (rho, rho u1, rho u2, rho u3, rho e) per node (METHOD.md section 1), e the total energy
+// W = (rho, rho u1, rho u2, rho u3, rho e) per node (docs/method.md section 1), e the total energy
 // per unit mass, p = (gamma - 1) (rho e - |rho u|^2 / (2 rho)).
 #include <Eigen/Core>
 #include <cmath>

@@ -52,7 +52,7 @@ void mass_product(const EdgeTopology& topo, const EdgeGeometry& geom, const Stat
 /// sweep x <- ML^-1 (rhs + (ML - M) x) (acc is not cleared here).
 void mass_defect(const EdgeTopology& topo, const EdgeGeometry& geom, const State& x, State& acc);
 
-/// Per-node dt*_i = min over edges |dx|^2 / (|(u - U)_avg . dx| + a_avg |dx|) (METHOD.md 2).
+/// Per-node dt*_i = min over edges |dx|^2 / (|(u - U)_avg . dx| + a_avg |dx|) (docs/method.md 2).
 void edge_time_steps(const EdgeTopology& topo, const Points3& x, const std::vector<double>& prim,
                      const double* mesh_velocity, std::vector<double>& dt_node);
 

@@ -18,7 +18,7 @@
 // free. On the FX-35 wing (3 % section, its leading edge resolved as a crease) the root leading
 // edge oscillated with a period of ~10 local steps, bounded only by the pressure sensor, and the
 // steady residual stalled at 5e-3 (docs/flow-method.md). One area-weighted normal per node
-// (METHOD.md's nodal normal) was tried and is worse at creases: it stalled at 3e-5 on the coarse
+// (docs/method.md's nodal normal) was tried and is worse at creases: it stalled at 3e-5 on the coarse
 // FX-35 mesh with a negative drag (-0.006); the ridge rule converges by 1e-8.
 // rho and rho e are kept: a closed box still conserves mass and energy exactly.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Trapezoidal wing planform (WINGS.md): x chordwise from the root leading edge, y spanwise from
+// Trapezoidal wing planform (docs/wings.md): x chordwise from the root leading edge, y spanwise from
 // the root (y = 0, the tunnel wall), in whatever length unit the inputs use (the wing file gives
 // root chords; wingmesh builds the planform in metres). Inputs are the root chord, semispan,
 // leading-edge sweep and taper; everything else is derived here.

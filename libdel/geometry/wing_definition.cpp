@@ -82,7 +82,7 @@ WingDefinition read_wing_definition(const std::string& path) {
                                        "the leading edge before the tip (implied taper " << implied << " <= 0)");
       w.taper = implied;
     } else {
-      // Given both: the TE sweep is a check of the taper (WINGS.md); WINGS.md rounds it to 0.1 deg.
+      // Given both: the TE sweep is a check of the taper (docs/wings.md); docs/wings.md rounds it to 0.1 deg.
       const double derived = std::atan(std::tan(w.le_sweep_deg * deg) + (w.taper - 1) / w.semispan) / deg;
       DEL_REQUIRE(std::abs(derived - te) <= 0.5,
                   path << ": 'planform.te_sweep_deg' = " << te << " disagrees with the trailing-edge sweep "
@@ -90,7 +90,7 @@ WingDefinition read_wing_definition(const std::string& path) {
     }
   }
   if (r.has("planform.aspect_ratio")) {
-    // A check only: A = 4 (b/2) / (c_r (1 + taper)). WINGS.md quotes 3 significant digits
+    // A check only: A = 4 (b/2) / (c_r (1 + taper)). docs/wings.md quotes 3 significant digits
     // (F-Wing 3.457 against 3.4617 from its taper), hence 0.5 %.
     const double a = r.number("planform.aspect_ratio", io::Range::positive("1"));
     const double derived = 4 * w.semispan / (1 + w.taper);

@@ -1,6 +1,6 @@
 #pragma once
 // The wing's thickness field over its planform: the airfoil section scaled with the local chord,
-// the same percent thickness at every station (WINGS.md), closed at the tip by a tip band.
+// the same percent thickness at every station (docs/wings.md), closed at the tip by a tip band.
 //
 // Tip closure (a documented choice of wingmesh): over the last `tip_band` of span the
 // half-thickness is multiplied by sqrt(1 - ((y - y_b)/w)^2), y_b = b/2 - w, so every section

@@ -1,5 +1,5 @@
 #pragma once
-// The file contract of ARCHITECTURE.md: every product is one HDF5 file, written atomically
+// The file contract of docs/architecture.md: every product is one HDF5 file, written atomically
 // (temporary name in the same folder, renamed on commit), whose root carries
 //   schema        "del.<kind>/<version>"     e.g. "del.wing/1"
 //   uuid          new for every file

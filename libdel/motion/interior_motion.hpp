@@ -1,5 +1,5 @@
 #pragma once
-// What the coupled solver calls every Runge-Kutta stage (METHOD.md section 7): move the interior
+// What the coupled solver calls every Runge-Kutta stage (docs/method.md section 7): move the interior
 // nodes to the stage's wing position, give the stage's mesh velocity, check the cells.
 //
 //   InteriorMotion motion(x_ref, edges, tets, roles, spring_options);

@@ -1,6 +1,6 @@
 #pragma once
 // Mesh velocity of every Runge-Kutta stage, from the positions alone, so that it is the velocity
-// of the mesh the flow actually sees (METHOD.md sections 1, 6, 7).
+// of the mesh the flow actually sees (docs/method.md sections 1, 6, 7).
 //
 // The flow's stage k residual is evaluated on the mesh set before it (libdel/fluid), and the
 // last stage's residual, which alone decides W[n+1] = M(t_n+dt)^-1 (M(t_n) W[n] - dt R(4)), uses

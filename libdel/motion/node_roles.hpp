@@ -1,6 +1,6 @@
 #pragma once
 // Node roles of a mesh.h5 mesh (docs/mesh.md: node_tags has bit t-1 set when a node lies on a
-// boundary face of tag t; WINGS.md tags: 1 wing, 2..7 tunnel walls and far field).
+// boundary face of tag t; docs/wings.md tags: 1 wing, 2..7 tunnel walls and far field).
 #include <cstdint>
 #include <span>
 #include <vector>

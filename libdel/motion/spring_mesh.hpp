@@ -1,5 +1,5 @@
 #pragma once
-// Spring-analogy motion of the interior fluid nodes (METHOD.md section 6), after
+// Spring-analogy motion of the interior fluid nodes (docs/method.md section 6), after
 // J.T. Batina, "Unsteady Euler airfoil solutions using unstructured dynamic meshes",
 // AIAA J. 28(8), 1990, pp. 1381-1388: every mesh edge is a spring of stiffness k_ij = 1/L_ij^p
 // (Batina: p = 1), the wing-surface nodes are prescribed, wall and far-field nodes are fixed,

@@ -1,5 +1,5 @@
 #pragma once
-// The cell-volume check after every mesh move (METHOD.md section 6): the smallest ratio of a
+// The cell-volume check after every mesh move (docs/method.md section 6): the smallest ratio of a
 // cell's current to its reference volume, the smallest shape quality, and, when a cell has a
 // non-positive volume, a description of it (cell, centroid, volumes, the smallest volumes of the
 // cells sharing a node with it). The check only reports; the caller writes its checkpoint and

@@ -1,5 +1,5 @@
 #pragma once
-// The two communication interfaces every numerical kernel goes through (ARCHITECTURE.md,
+// The two communication interfaces every numerical kernel goes through (docs/architecture.md,
 // "Parallel design"): a halo (ghost-node) exchange of nodal fields and global reductions.
 // Kernels receive these objects as arguments and never call MPI themselves; only this folder
 // may include <mpi.h>. Calls are per field and per stage, never inside node or edge loops, so

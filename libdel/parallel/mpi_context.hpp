@@ -1,5 +1,5 @@
 #pragma once
-// RAII for MPI (ARCHITECTURE.md, "Parallel design"): `MpiSession` brackets MPI_Init_thread /
+// RAII for MPI (docs/architecture.md, "Parallel design"): `MpiSession` brackets MPI_Init_thread /
 // MPI_Finalize for one program, `MpiComm` owns a duplicated communicator so that the library's
 // messages can never match a user's or another library's on the same ranks. Only this folder
 // includes <mpi.h>; callers see `MpiComm::handle()` as an opaque MPI_Comm.

@@ -1,5 +1,5 @@
 #pragma once
-// Spanwise slab partition of a tetrahedral mesh with ghost layers (ARCHITECTURE.md, "Parallel
+// Spanwise slab partition of a tetrahedral mesh with ghost layers (docs/architecture.md, "Parallel
 // design"). N ranks each own the nodes of one slab y in [cut_{r-1}, cut_r), the slabs holding
 // equal node counts (nodes on a cut plane are split by global index); every rank also holds L
 // layers of ghost nodes (layer k: at edge distance k from its owned nodes). Local numbering is

@@ -1,5 +1,5 @@
 #pragma once
-// The verdict on one run (METHOD.md section 8): from the tip plunge and pitch and, when given,
+// The verdict on one run (docs/method.md section 8): from the tip plunge and pitch and, when given,
 // the kinetic energy per natural mode, decide whether the response decays, holds its amplitude,
 // settled into a limit cycle, grows, or is not decided yet, and which modes carry the energy.
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Kinetic energy carried by each natural mode (METHOD.md section 8): with mass-normalised modes
+// Kinetic energy carried by each natural mode (docs/method.md section 8): with mass-normalised modes
 // phi_k (phi_k^T M phi_k = 1), eta_dot_k = phi_k^T M q_dot and KE_k = eta_dot_k^2 / 2. The sum
 // over all modes is the wing's kinetic energy q_dot^T M q_dot / 2; the share the first K modes
 // miss is reported as a check of the basis.

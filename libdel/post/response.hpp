@@ -1,5 +1,5 @@
 #pragma once
-// Response metrics of a sampled oscillation (METHOD.md section 8): its extrema, the amplitude
+// Response metrics of a sampled oscillation (docs/method.md section 8): its extrema, the amplitude
 // envelope they give, and the exponential growth rate of that envelope with a confidence interval.
 #include <span>
 #include <vector>

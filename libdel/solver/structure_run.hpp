@@ -1,5 +1,5 @@
 #pragma once
-// `delrun --structure-only`: the wing plate without air (issue 5). Reads wing.h5 (the plate) and
+// `delrun --structure-only`: the wing plate without air. Reads wing.h5 (the plate) and
 // modes.h5 (the kick shape, first-bending frequency), starts from a velocity kick in one mode or
 // from the static equilibrium under a tip load, integrates the nonlinear corotational plate with
 // the explicit five-stage scheme, and writes history.h5 (docs/history.md) in the run folder.

@@ -1,5 +1,5 @@
 #pragma once
-// Element kernels of the plate triangle (METHOD.md section 4): free functions on small fixed-size
+// Element kernels of the plate triangle (docs/method.md section 4): free functions on small fixed-size
 // Eigen types that know nothing of global numbering. Inputs are the corner coordinates in the
 // element's own plane (one corner per row, counter-clockwise); outputs are in the element frame.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Natural modes of the clamped plate (METHOD.md section 4, "Linear modes"): K0 phi = omega^2 M phi
+// Natural modes of the clamped plate (docs/method.md section 4, "Linear modes"): K0 phi = omega^2 M phi
 // with the clamped freedoms removed, mass-normalised shapes, and a label for each mode read off
 // its shape (README.md, "Mode labels").
 #include <string>

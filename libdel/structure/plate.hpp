@@ -1,5 +1,5 @@
 #pragma once
-// The flat plate the structure is made of (METHOD.md section 4): its triangle mesh in the plane
+// The flat plate the structure is made of (docs/method.md section 4): its triangle mesh in the plane
 // z = 0, its material, and the layout of the nodal degrees of freedom that every matrix,
 // mode shape and (later) nonlinear state of the plate uses.
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // Test surfaces built from formulas (independent of the mesher): a cube, a sphere in a box, a
-// thin plate with sharp edges in a box. All outward from the domain, tags as WINGS.md.
+// thin plate with sharp edges in a box. All outward from the domain, tags as docs/wings.md.
 #include <array>
 #include <cmath>
 #include <map>

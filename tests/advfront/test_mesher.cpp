@@ -42,7 +42,7 @@ BOOST_AUTO_TEST_CASE(cube_fills_its_volume) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 1.0, 1e-10);
   // Quality: a uniform size field inside a cube is the easy case; with edge removal and
   // smoothing no cell is under 20 degrees and the 1st percentile is above the 25 degrees of
-  // issue 3 (measured 28.2 and 30.8 deg).
+  // the mesh quality goals of docs/verification.md (measured 28.2 and 30.8 deg).
   BOOST_CHECK_GT(r.quality.min_dihedral, 20 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
   // Mean radius ratio: most of these ~700 cells touch the structured wall grid (right
@@ -61,7 +61,7 @@ BOOST_AUTO_TEST_CASE(sphere_in_box) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 8.0 - body, 1e-10);
   BOOST_CHECK(body > 0.9 * 4.0 / 3.0 * M_PI * 0.064 && body < 4.0 / 3.0 * M_PI * 0.064);  // inscribed polyhedron
   // Graded from the sphere (size ~0.08) to the box (0.4): the gradation costs some quality at
-  // the worst cell (measured 20.8 deg; bound 12), not in the bulk: the goals of issue 3,
+  // the worst cell (measured 20.8 deg; bound 12), not in the bulk: the mesh quality goals of docs/verification.md,
   // p1 >= 25 deg and mean radius ratio >= 0.80 (measured 29.2 deg, 0.824).
   BOOST_CHECK_GT(r.quality.min_dihedral, 12 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);

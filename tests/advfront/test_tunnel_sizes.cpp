@@ -1,7 +1,7 @@
-// Tunnel mode at the named sizes of WINGS.md and at three other growths (slow: label
+// Tunnel mode at the named sizes of docs/wings.md and at three other growths (slow: label
 // validation, about two minutes of CPU): coarse (about 8 k nodes) on the wingmesh coarse files
 // and production (about 60 k) on the fine ones, FX-35 and F-Wing, with the checks of
-// tunnel_check.hpp (contract, volume, topology, the quality goals of issue 3). F-Wing
+// tunnel_check.hpp (contract, volume, topology, the mesh quality goals of docs/verification.md). F-Wing
 // production is the case whose last pocket used to stay open (exit 1): it must close. The
 // growth rate is chosen for the node count on each wing, so both wings get the same bounds:
 // within 25 % of the named count.

@@ -36,7 +36,7 @@ inline int sh(const std::string& cmd) {
 
 /// Meshes data/wings/<model>.toml (wingmesh --resolution wing_res, then advfront --resolution
 /// mesh_res) and checks the contract, the volume, the topology, the node count (within
-/// [nn_lo, nn_hi]) and the quality goals of issue 3.
+/// [nn_lo, nn_hi]) and the mesh quality goals of docs/verification.md.
 inline void check_wing(const std::string& model, double semispan_chords, const std::string& wing_res,
                        const std::string& mesh_res, std::size_t nn_lo, std::size_t nn_hi) {
   TempDir d;
@@ -69,7 +69,7 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
     BOOST_REQUIRE(reversed);
   }
   for (std::size_t t = ntw; t < tags.size(); ++t) BOOST_REQUIRE(tags[t] >= 2 && tags[t] <= 7);
-  // Volume: box (WINGS.md defaults: x -2..4, z -2..2, y 0..ceil(2 b/2) root chords, c_r = 1 m)
+  // Volume: box (docs/wings.md defaults: x -2..4, z -2..2, y 0..ceil(2 b/2) root chords, c_r = 1 m)
   // minus the wing. The wing volume, closed by the root plane y = 0, is sum over its
   // triangles of y_centroid * (n_y area) (divergence theorem with the field (0, y, 0), which
   // vanishes on y = 0), from wing.h5 alone.
@@ -117,7 +117,7 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
   BOOST_CHECK(std::all_of(used.begin(), used.end(), [](int u) { return u; }));
   const long chi = static_cast<long>(nn) - static_cast<long>(edges.size()) + static_cast<long>(faces.size()) - static_cast<long>(nt);
   BOOST_CHECK_EQUAL(chi, 1);
-  // Quality: the goals of issue 3, Netgen's class: 1st percentile of the per-cell minimum
+  // Quality: the mesh quality goals of docs/verification.md, Netgen's class: 1st percentile of the per-cell minimum
   // dihedral at least 25 deg, mean radius ratio at least 0.80, and no cell under 10 deg (none
   // is forced: the wing triangles of these files have no angle under 25 deg). Measured: tiny
   // p1 31.5 deg, rr 0.815-0.822, worst 22.6-25.3 deg; coarse 31.7 deg, 0.823, 22.6 deg;

@@ -88,7 +88,7 @@ BOOST_AUTO_TEST_CASE(five_stage_scheme_is_stable_up_to_omega_dt_4) {
 }
 
 BOOST_AUTO_TEST_CASE(stable_step_remedy_keeps_the_first_eight_frequencies) {
-  // Issue 5: the thickness-shear and membrane limits and the remedy. FX-35 tunnel plate (4 mm) on
+  // The thickness-shear and membrane limits and the remedy. FX-35 tunnel plate (4 mm) on
   // 12 x 12 cells. Expected: the physical limits near 2.6-2.8 us (README of libdel/structure:
   // omega_max ~ 1.2e6 rad/s); with rotary inertia x6 and in-plane mass x16 the first eight
   // frequencies move by less than 0.1 % (the flat plate's bending modes do not involve the
@@ -120,7 +120,7 @@ BOOST_AUTO_TEST_CASE(stable_step_remedy_keeps_the_first_eight_frequencies) {
 }
 
 BOOST_AUTO_TEST_CASE(small_amplitude_frequencies_match_the_linear_modes) {
-  // VALIDATION.md Structure 4: the first four modes of the FX-35 (coarse 6 x 6 cells, 4 mm) kicked
+  // docs/verification.md Structure 4: the first four modes of the FX-35 (coarse 6 x 6 cells, 4 mm) kicked
   // one at a time with a tip amplitude ~1e-5 of the span: frequencies within 0.5 % of the linear
   // modes (K0, unscaled M). Expected error: the remedy's < 0.1 % plus the scheme's phase error
   // (omega dt)^2/... < 1e-6 at this step.
@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(small_amplitude_frequencies_match_the_linear_modes) {
 }
 
 BOOST_AUTO_TEST_CASE(energy_is_conserved_at_the_coupled_step) {
-  // VALIDATION.md Structure 4 (default-suite length; corotational_energy_long runs 100 periods):
+  // docs/verification.md Structure 4 (default-suite length; corotational_energy_long runs 100 periods):
   // FX-35 on 3 x 3 cells, kick in 1B with peak w_dot 0.05 m/s, dt = 1e-5 s (a coupled run's flow
   // step), 10 first-mode periods. The five-stage scheme is not symplectic: it damps an oscillation
   // of frequency omega by ~0.031 (omega dt)^4 per step, ~1e-15 per step for 1B here, and the

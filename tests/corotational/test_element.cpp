@@ -1,4 +1,4 @@
-// The corotational triangle and plate: rigid motion exactness (VALIDATION.md Structure 2), the
+// The corotational triangle and plate: rigid motion exactness (docs/verification.md Structure 2), the
 // internal force as the gradient of the energy, and the tangent against finite differences.
 #include <boost/test/unit_test.hpp>
 #include <Eigen/Geometry>
@@ -73,7 +73,7 @@ BOOST_AUTO_TEST_CASE(director_round_trip_and_jacobian) {
 }
 
 BOOST_AUTO_TEST_CASE(rigid_rotation_of_60_degrees_gives_zero_force) {
-  // VALIDATION.md Structure 2. Force scale: a unit strain would give E h L ~ 7e7 N on this plate;
+  // docs/verification.md Structure 2. Force scale: a unit strain would give E h L ~ 7e7 N on this plate;
   // round-off in the local deformations is ~1e-16 relative, so |f| < 1e-6 N is round-off level
   // (1e-14 of the scale), while any strain from the rigid motion would show at the 1e7 level.
   const auto mesh = structure::testing::rectangle(0.8, 1.2, 6, 8, false);
@@ -113,7 +113,7 @@ BOOST_AUTO_TEST_CASE(force_is_the_energy_gradient_and_self_equilibrated) {
 }
 
 BOOST_AUTO_TEST_CASE(tangent_matches_finite_differences_of_the_force) {
-  // Issue 5: tangent equal to the finite-difference derivative of the internal force within 1e-6
+  // The tangent equal to the finite-difference derivative of the internal force within 1e-6
   // relative (to the largest tangent entry), at a deformed state. Central differences with step
   // 1e-6: truncation ~1e-12 of the curvature scale, round-off ~1e-10 relative.
   const auto mesh = structure::testing::rectangle(0.5, 0.6, 3, 4, false);

@@ -1,4 +1,4 @@
-// VALIDATION.md Structure 4, full length: total energy of the free nonlinear plate over 100
+// docs/verification.md Structure 4, full length: total energy of the free nonlinear plate over 100
 // first-mode periods at the flow solver's step (label validation: ~1.5e6 steps).
 #include <boost/test/unit_test.hpp>
 #include <cmath>

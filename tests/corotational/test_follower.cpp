@@ -1,4 +1,4 @@
-// Follower pressure load (METHOD.md section 5): consistent nodal loads, exact total force and
+// Follower pressure load (docs/method.md section 5): consistent nodal loads, exact total force and
 // moment, and a load that turns with the plate.
 #include <boost/test/unit_test.hpp>
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 // Large deflection: the cantilever strip under an end shear force of K. Y. Sze, X. H. Liu and
 // S. H. Lo, "Popular benchmark problems for geometric nonlinear analysis of shells", Finite
-// Elements in Analysis and Design 40 (2004) 1551-1569, section 3.1 (VALIDATION.md Structure 5).
+// Elements in Analysis and Design 40 (2004) 1551-1569, section 3.1 (docs/verification.md Structure 5).
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 
@@ -53,7 +53,7 @@ void check_strip(int n_length, int n_width) {
                                 << " (ref " << ref.W << ", " << 100 * (W / ref.W - 1) << " %), -U = " << U
                                 << " (ref " << ref.U << ", " << 100 * (U / ref.U - 1) << " %), Newton iterations "
                                 << pt.iterations);
-    // VALIDATION.md: W within 1 %, U within 2 % (the table's 4 digits and the mesh's
+    // docs/verification.md: W within 1 %, U within 2 % (the table's 4 digits and the mesh's
     // discretisation error, measured below 0.5 % at 16 cells).
     BOOST_TEST(std::abs(W / ref.W - 1) < 0.01);
     BOOST_TEST(std::abs(U / ref.U - 1) < 0.02);

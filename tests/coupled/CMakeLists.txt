@@ -1,4 +1,4 @@
-# The coupled delrun (issue 6): VALIDATION.md Coupled 1-2, vacuum and geometric conservation,
+# The coupled delrun: docs/verification.md Coupled 1-2, vacuum and geometric conservation,
 # resume bit for bit, failures and bad input; all on the FX-35 tiny chain built by the programs.
 set(progs wingmesh advfront modes delrun)
 del_add_test(coupled_rigid_energy LABEL cli SOURCES test_rigid_energy.cpp LIBS del_io DEPENDS ${progs})

@@ -1,4 +1,4 @@
-// VALIDATION.md Coupled 1-2 on the FX-35 tiny chain (Mach 0.93, density 0.08 kg/m^3):
+// docs/verification.md Coupled 1-2 on the FX-35 tiny chain (Mach 0.93, density 0.08 kg/m^3):
 //  1. the coupled run with the wing held rigid reproduces the flow-only run bit for bit;
 //  2. the work done by the air on the wing equals the change of its kinetic plus strain energy.
 #include <boost/test/unit_test.hpp>

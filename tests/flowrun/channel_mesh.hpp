@@ -1,7 +1,7 @@
 #pragma once
 // Test meshes for the flow run, written as del.mesh/1 files (the datasets delrun reads):
 // a channel of nx x ny x nz cubes, each split into six tetrahedra (Kuhn split, conforming), with
-// the tunnel's face tags (WINGS.md): 2 inflow x min, 3 outflow x max, 4 y min, 5 y max,
+// the tunnel's face tags (docs/wings.md): 2 inflow x min, 3 outflow x max, 4 y min, 5 y max,
 // 6 floor, 7 ceiling, and 1 "wing" on a bump of the floor sin^2 shaped over [x0, x0 + len].
 // `mirror`: the lower half z in [-h, 0] is built and reflected to z in [0, h] (the ceiling
 // carries the mirrored bump), so the mesh is exactly mirror-symmetric about z = 0.

@@ -1,5 +1,5 @@
-// VALIDATION.md Flow 6: the subsonic lift-curve slope of both wings within 10 % of the
-// DATCOM/Helmbold estimate; and the transonic FX-35 steady case converges (issue 4). Runs the
+// docs/verification.md Flow 6: the subsonic lift-curve slope of both wings within 10 % of the
+// DATCOM/Helmbold estimate; and the transonic FX-35 steady case converges. Runs the
 // real chain: wingmesh -> advfront (tunnel mesh) -> steady flow runs. Label `validation` (about
 // 3-5 minutes on the 2-core VM).
 //
@@ -7,7 +7,7 @@
 //   CL_alpha = 2 pi A / (2 + sqrt(A^2 beta^2 / kappa^2 (1 + tan^2(Lambda_c/2) / beta^2) + 4)),
 //   beta = sqrt(1 - M^2), kappa = 1 (thin-section lift slope 2 pi / beta),
 //   tan(Lambda_c/2) = tan(Lambda_LE) - (2 / A) (1 - lambda) / (1 + lambda)   (mid-chord sweep),
-// A the full-span aspect ratio, lambda the taper (data/wings/*.toml, from WINGS.md). The half
+// A the full-span aspect ratio, lambda the taper (data/wings/*.toml, from docs/wings.md). The half
 // model on the root wall (slip wall = symmetry plane) has the full wing's CL on the half area.
 // Tunnel: the free stream is inclined by alpha, which slip floor, ceiling and far wall would
 // turn back parallel to themselves (the wing would see no incidence), so tags 5-7 are far-field
@@ -90,14 +90,14 @@ void check_slope(const std::string& toml, const std::string& wing_res, double as
   BOOST_TEST_MESSAGE(toml << ": CL_alpha " << slope << " /rad, DATCOM/Helmbold " << estimate << " /rad (A " << aspect
                           << ", LE sweep " << sweep << " deg, taper " << taper << ", M " << mach << "): "
                           << 100.0 * (slope / estimate - 1.0) << " %");
-  // VALIDATION.md Flow 6: within 10 % (the estimate's own scatter against tests is ~5-10 %).
+  // docs/verification.md Flow 6: within 10 % (the estimate's own scatter against tests is ~5-10 %).
   BOOST_TEST(std::abs(slope / estimate - 1.0) < 0.10);
 }
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(fx35_lift_slope_matches_datcom) {
-  check_slope("fx35-tdt.toml", "coarse", 2.67, 35.0, 0.245);  // WINGS.md planform table
+  check_slope("fx35-tdt.toml", "coarse", 2.67, 35.0, 0.245);  // docs/wings.md planform table
 }
 
 BOOST_AUTO_TEST_CASE(fwing_lift_slope_matches_datcom) {
@@ -107,7 +107,7 @@ BOOST_AUTO_TEST_CASE(fwing_lift_slope_matches_datcom) {
 }
 
 BOOST_AUTO_TEST_CASE(fx35_transonic_steady_run_converges) {
-  // Issue 4: Mach 0.93, rho 0.08, air (a 340.29), the tunnel as WINGS.md (slip walls). Measured
+  // The transonic steady case: Mach 0.93, rho 0.08, air (a 340.29), the tunnel as docs/wings.md (slip walls). Measured
   // (docs/flow-method.md): drop 1e-8 in 1105 steps; the old flux-only walls stalled at 5e-3 on
   // the tiny mesh. Asked here: five orders within 1500 steps.
   Scratch d("m093");

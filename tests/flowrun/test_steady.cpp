@@ -1,4 +1,4 @@
-// (b) A mirror-symmetric body at zero incidence has zero lift to round-off (VALIDATION.md Flow 5)
+// (b) A mirror-symmetric body at zero incidence has zero lift to round-off (docs/verification.md Flow 5)
 // and (e) steady convergence on a small bump channel reaches the requested residual drop.
 #include <boost/test/unit_test.hpp>
 

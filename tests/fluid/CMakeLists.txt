@@ -1,4 +1,4 @@
-# Flow solver verification (VALIDATION.md "Flow") on structured box meshes split into tets.
+# Flow solver verification (docs/verification.md "Flow") on structured box meshes split into tets.
 add_library(del_test_fluid_support STATIC box_mesh.cpp sod_case.cpp wedge_case.cpp)
 target_link_libraries(del_test_fluid_support PUBLIC del_fluid del_core PRIVATE del_warnings)
 target_include_directories(del_test_fluid_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})

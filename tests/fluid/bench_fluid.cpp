@@ -1,6 +1,6 @@
 // bench_fluid: cost of the flow solver per node and Runge-Kutta stage, split by part, and its
 // memory per node, on box meshes (6 tets per cube, interior perturbed) of ~8 k and ~60 k nodes,
-// or on tunnel meshes (mesh.h5 from advfront, WINGS.md boundary kinds, Mach 0.93), on a fixed
+// or on tunnel meshes (mesh.h5 from advfront, docs/wings.md boundary kinds, Mach 0.93), on a fixed
 // mesh and on a moving mesh (geometry, mass and wall normals recomputed every stage).
 // Prints figures only; nothing is asserted (speed is measured, not tested).
 // Usage: bench_fluid [steps] [mesh.h5 ...]   (default 20 steps per case; no mesh: the boxes)
@@ -40,7 +40,7 @@ Case box_case(int cubes) {
   return {"box", mesh.x, mesh.tet, mesh.faces, FreeStream{1.0, Eigen::Vector3d(0.8, 0, 0), 1.0 / 1.4}};
 }
 
-/// A tunnel mesh.h5 with the WINGS.md boundary kinds, air at Mach 0.93 (unit density and a).
+/// A tunnel mesh.h5 with the docs/wings.md boundary kinds, air at Mach 0.93 (unit density and a).
 Case file_case(const std::string& path) {
   flowrun::FlowRunOptions o;
   o.mesh = path;

@@ -1,5 +1,5 @@
 #pragma once
-// The Sod shock tube (VALIDATION.md Flow 3) on a long thin box, as a function the default test
+// The Sod shock tube (docs/verification.md Flow 3) on a long thin box, as a function the default test
 // and the finer validation test share.
 namespace del::fluid::test {
 

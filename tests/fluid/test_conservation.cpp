@@ -1,4 +1,4 @@
-// VALIDATION.md Flow 2: in a closed box with slip walls, total mass and total energy are
+// docs/verification.md Flow 2: in a closed box with slip walls, total mass and total energy are
 // constant to round-off (the edge fluxes are antisymmetric, the wall flux carries no mass or
 // energy, and every Jacobi mass sweep keeps sum_i m_i W_i).
 #include <boost/test/unit_test.hpp>

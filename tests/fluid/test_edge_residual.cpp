@@ -49,7 +49,7 @@ Case make_case() {
 }
 
 /// ALE flux tensor F (5 x 3) of a conserved state w with mesh velocity um, written out from
-/// METHOD.md section 1.
+/// docs/method.md section 1.
 Eigen::Matrix<double, 5, 3> ale_flux(const Eigen::Matrix<double, 5, 1>& w, const Eigen::Vector3d& um) {
   const double rho = w(0);
   const Eigen::Vector3d u = w.segment<3>(1) / rho;

@@ -1,4 +1,4 @@
-// The finer versions of VALIDATION.md Flow 3 and 4 (label `validation`: tens of seconds).
+// The finer versions of docs/verification.md Flow 3 and 4 (label `validation`: tens of seconds).
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -16,7 +16,7 @@ BOOST_AUTO_TEST_CASE(sod_fine_meshes) {
     BOOST_TEST_MESSAGE("Sod nx " << r.nx << " (" << r.nodes << " nodes, " << r.seconds << " s): L1(rho) " << r.l1_rho
                                  << ", shock " << r.shock << " (exact " << r.shock_exact << "), contact " << r.contact
                                  << " (" << r.contact_exact << "), tail level " << r.tail << " (" << r.tail_exact << ")");
-    BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);  // VALIDATION.md: two cells
+    BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);  // docs/verification.md: two cells
     BOOST_TEST(std::abs(r.contact - r.contact_exact) <= 6.0 * r.h);  // smeared contact, see test_sod.cpp
   }
   for (std::size_t m = 1; m < runs.size(); ++m) {
@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(mach2_wedge_fine) {
   BOOST_TEST_MESSAGE("wedge " << r.nx << " x 2 x " << r.nz << " (" << r.nodes << " nodes, " << r.steps << " steps, "
                               << r.seconds << " s, residual drop " << r.residual_drop << "): shock angle "
                               << r.shock_angle_deg << " deg, p2/p1 " << r.pressure_ratio << ", M2 " << r.mach_downstream);
-  // VALIDATION.md tolerances: 1 degree and 2 %.
+  // docs/verification.md tolerances: 1 degree and 2 %.
   BOOST_TEST(std::abs(r.shock_angle_deg - 39.31) < 1.0);
   BOOST_TEST(std::abs(r.pressure_ratio / 1.706 - 1.0) < 0.02);
   BOOST_TEST(std::abs(r.mach_downstream / 1.641 - 1.0) < 0.02);

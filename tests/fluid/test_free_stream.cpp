@@ -1,4 +1,4 @@
-// VALIDATION.md Flow 1: a uniform free stream is an exact steady state of the discrete scheme
+// docs/verification.md Flow 1: a uniform free stream is an exact steady state of the discrete scheme
 // on a fixed mesh with every boundary kind present, and on a smoothly deforming mesh the
 // deviation is small and falls at the scheme's (second) order as dt is halved.
 #include <boost/test/unit_test.hpp>

@@ -1,4 +1,4 @@
-// VALIDATION.md Flow 3: Sod shock tube at t = 0.2 against the exact Riemann solution.
+// docs/verification.md Flow 3: Sod shock tube at t = 0.2 against the exact Riemann solution.
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -10,7 +10,7 @@ using namespace del::fluid::test;
 
 BOOST_AUTO_TEST_CASE(exact_riemann_solution_matches_published_sod_values) {
   // Toro, table 4.2 (test 1 = Sod): p* = 0.30313, u* = 0.92745; and the positions quoted in
-  // VALIDATION.md (shock 0.850, contact 0.685, rarefaction tail 0.486 at t = 0.2).
+  // docs/verification.md (shock 0.850, contact 0.685, rarefaction tail 0.486 at t = 0.2).
   const ExactRiemann e({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
   BOOST_TEST(std::abs(e.p_star() - 0.30313) < 1e-5);
   BOOST_TEST(std::abs(e.u_star() - 0.92745) < 1e-5);
@@ -27,7 +27,7 @@ BOOST_AUTO_TEST_CASE(sod_positions_and_l1_convergence) {
     BOOST_TEST_MESSAGE("Sod nx " << r.nx << " (" << r.nodes << " nodes, " << r.seconds << " s): L1(rho) " << r.l1_rho
                                  << ", shock " << r.shock << " (exact " << r.shock_exact << "), contact " << r.contact
                                  << " (" << r.contact_exact << "), tail level " << r.tail << " (" << r.tail_exact << ")");
-    // Shock within two cells (VALIDATION.md).
+    // Shock within two cells (docs/verification.md).
     BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);
   }
   for (std::size_t m = 1; m < runs.size(); ++m) {

@@ -1,4 +1,4 @@
-// Mirror symmetry of the discrete operator (groundwork for VALIDATION.md Flow 5, zero lift of
+// Mirror symmetry of the discrete operator (groundwork for docs/verification.md Flow 5, zero lift of
 // a symmetric wing): on a mesh that is its own mirror image in the plane z = 0.5, a mirrored
 // state gives a mirrored residual (rho, rho u, rho v, rho e even, rho w odd) to round-off,
 // including dissipation, far field and walls.

@@ -1,5 +1,5 @@
-// VALIDATION.md Flow 4: Mach 2 over a 10 degree wedge. Exact oblique-shock values (theta-beta-M
-// relation, NACA Report 1135 / VALIDATION.md): beta = 39.31 deg, p2/p1 = 1.706, M2 = 1.641.
+// docs/verification.md Flow 4: Mach 2 over a 10 degree wedge. Exact oblique-shock values (theta-beta-M
+// relation, NACA Report 1135 / docs/verification.md): beta = 39.31 deg, p2/p1 = 1.706, M2 = 1.641.
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -39,7 +39,7 @@ BOOST_AUTO_TEST_CASE(reference_values_satisfy_the_oblique_shock_relations) {
 }
 
 BOOST_AUTO_TEST_CASE(mach2_wedge_coarse) {
-  // VALIDATION.md tolerances: 1 degree and 2 %.
+  // docs/verification.md tolerances: 1 degree and 2 %.
   const auto r = run_wedge(60, 30, 2.0, 10.0, 1000, 1.5);
   check(r, 1.0, 0.02);
   // Steady state reached: the density residual fell by at least 1e-6 (local time steps).

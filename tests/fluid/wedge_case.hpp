@@ -1,5 +1,5 @@
 #pragma once
-// Supersonic flow over a wedge (VALIDATION.md Flow 4): a box whose floor is bent up by the
+// Supersonic flow over a wedge (docs/verification.md Flow 4): a box whose floor is bent up by the
 // wedge angle from x = x_corner on, run to a steady state with local time steps.
 namespace del::fluid::test {
 

@@ -1,5 +1,5 @@
-// Planform quantities derived from the WINGS.md inputs (semispan, LE sweep, taper) against the
-// values WINGS.md tabulates independently (aspect ratio and TE sweep).
+// Planform quantities derived from the docs/wings.md inputs (semispan, LE sweep, taper) against the
+// values docs/wings.md tabulates independently (aspect ratio and TE sweep).
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <numbers>
@@ -17,7 +17,7 @@ constexpr double deg = std::numbers::pi / 180;
 
 BOOST_AUTO_TEST_CASE(fx35_aspect_ratio_and_forward_swept_trailing_edge) {
   const Planform p(1.0, 0.832, 35 * deg, 0.245);
-  // WINGS.md: A = 2.67 (3 digits), TE sweep -11.7 deg (0.1 deg).
+  // docs/wings.md: A = 2.67 (3 digits), TE sweep -11.7 deg (0.1 deg).
   BOOST_TEST(p.aspect_ratio() == 2.67, tt::tolerance(0.005 / 2.67));
   BOOST_TEST(p.te_sweep() / deg == -11.7, tt::tolerance(0.05 / 11.7));
   BOOST_TEST(p.tip_chord() == 0.245);
@@ -26,7 +26,7 @@ BOOST_AUTO_TEST_CASE(fx35_aspect_ratio_and_forward_swept_trailing_edge) {
 
 BOOST_AUTO_TEST_CASE(fwing_aspect_ratio_and_unswept_trailing_edge) {
   const Planform p(1.0, 1.2, 27 * deg, 0.3866);
-  // WINGS.md quotes A = 3.457; its inputs give 4*1.2/1.3866 = 3.4617: agreement to 0.2 %,
+  // docs/wings.md quotes A = 3.457; its inputs give 4*1.2/1.3866 = 3.4617: agreement to 0.2 %,
   // the rounding of the published taper.
   BOOST_TEST(p.aspect_ratio() == 3.457, tt::tolerance(0.002));
   BOOST_TEST(std::abs(p.te_sweep() / deg) < 0.15);  // "0 deg"
@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(shipped_wing_files_read_and_match_wings_md) {
     const char* file;
     double semispan, sweep, taper, t;
   };
-  // WINGS.md tables: planform, and plate thickness of the atmospheric / tunnel variants.
+  // docs/wings.md tables: planform, and plate thickness of the atmospheric / tunnel variants.
   const Case cases[] = {{"fx35-tdt", 0.832, 35, 0.245, 0.004},
                         {"fx35-atm", 0.832, 35, 0.245, 0.007},
                         {"fwing-tdt", 1.2, 27, 0.3866, 0.008},

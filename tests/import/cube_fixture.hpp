@@ -3,7 +3,7 @@
 // diagonal from the min to the max corner (Kuhn's triangulation: neighbouring cubes share the
 // split of their common face, so the mesh is conforming). Independent numbers for the tests:
 // volume 1, 6 n^3 cells, (n+1)^3 nodes, 12 n^2 boundary triangles, the six faces tagged as the
-// tunnel walls of WINGS.md (x min 2 inflow, x max 3 outflow, y min 4 root wall, y max 5 far
+// tunnel walls of docs/wings.md (x min 2 inflow, x max 3 outflow, y min 4 root wall, y max 5 far
 // wall, z min 6 floor, z max 7 ceiling).
 #include <algorithm>
 #include <array>

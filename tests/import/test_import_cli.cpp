@@ -199,7 +199,7 @@ BOOST_AUTO_TEST_CASE(delrun_runs_other_tags_given_their_kind) {
   make_fx35_tiny(d);
   const std::string w = d.file("wing.h5"), err_file = d.file("err.txt");
   BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --export " + d.file("mesh.h5") + " -o " + d.file("m.su2")), 0);
-  // The ceiling imported as tag 9, a tag WINGS.md does not have.
+  // The ceiling imported as tag 9, a tag docs/wings.md does not have.
   const std::string m9 = d.file("m9.h5");
   BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --import " + d.file("m.su2") + " " + w + " --tag ceiling=9 -o " + m9), 0);
   const del::io::InputFile f(m9, "del.mesh", 1);

@@ -1,4 +1,4 @@
-// Performance goal of issue #8: a 1-million-cell binary Gmsh mesh imports in under 10 s of CPU
+// Performance goal (docs/verification.md): a 1-million-cell binary Gmsh mesh imports in under 10 s of CPU
 // on one core with a peak memory under 1 GB. The mesh is the structured unit cube of
 // cube_fixture.hpp with n = 56 (1,053,696 cells, 185,193 nodes) in Gmsh 4.1 binary; advfront
 // --import runs as a child process whose CPU time and peak RSS the kernel reports

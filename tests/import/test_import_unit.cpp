@@ -233,7 +233,7 @@ BOOST_AUTO_TEST_CASE(bad_meshes_are_refused_naming_the_place) {
     m.node_ids.push_back(65);
     expect_refused([&] { check(m); }, {"node 65 at (2, 2, 2)", "in no tetrahedron"});
   }
-  // A boundary name that is no tag of WINGS.md: refused with the hint, accepted with --tag.
+  // A boundary name that is no tag of docs/wings.md: refused with the hint, accepted with --tag.
   write_hand_su2(ref, d.file("names.su2"), {{2, "farfield"}, {3, "outflow"}, {4, "root_wall"}, {5, "far_wall"}, {6, "floor"}, {7, "ceiling"}});
   expect_refused([&] { map_tags(read_su2(d.file("names.su2")), {}); }, {"'farfield'", "--tag farfield=TAG"});
   BOOST_TEST(map_tags(read_su2(d.file("names.su2")), parse_tag_rules({"farfield=2"})).tri_tags.size() == 108u);

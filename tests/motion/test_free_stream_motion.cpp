@@ -1,6 +1,6 @@
 // Geometric conservation through the motion path: the flow solver (libdel/fluid) on a mesh moved
 // every stage by InteriorMotion (3 Gauss-Seidel sweeps per stage with the predictor, velocities
-// from MeshVelocity) keeps a uniform free stream uniform to second order in dt (METHOD.md
+// from MeshVelocity) keeps a uniform free stream uniform to second order in dt (docs/method.md
 // section 7 invariant; the flow's own test uses an analytic motion, this one the spring path).
 #include <boost/test/unit_test.hpp>
 

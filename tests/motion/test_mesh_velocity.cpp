@@ -15,7 +15,7 @@ using namespace del::motion;
 
 namespace {
 
-// Stage times of the five-stage scheme (METHOD.md section 2): t_n + alpha_k dt.
+// Stage times of the five-stage scheme (docs/method.md section 2): t_n + alpha_k dt.
 constexpr std::array<double, 5> alpha = {1.0 / 4.0, 1.0 / 6.0, 3.0 / 8.0, 1.0 / 2.0, 1.0};
 constexpr double omega = 2.0 * std::numbers::pi;  // one cycle per second
 

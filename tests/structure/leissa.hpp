@@ -1,5 +1,5 @@
 #pragma once
-// The cantilever square plate (VALIDATION.md Structure 3): side a, one edge clamped, nu = 0.3,
+// The cantilever square plate (docs/verification.md Structure 3): side a, one edge clamped, nu = 0.3,
 // a/h = 1000 (thin). Frequency parameters lambda = omega a^2 sqrt(rho h / D).
 #include <array>
 #include <boost/test/unit_test.hpp>
@@ -13,7 +13,7 @@
 
 namespace leissa {
 
-/// Converged thin-plate values (VALIDATION.md; Leissa's 1969 table sits about 0.6 % higher).
+/// Converged thin-plate values (docs/verification.md; Leissa's 1969 table sits about 0.6 % higher).
 inline const std::array<double, 5> reference{3.471, 8.506, 21.28, 27.20, 30.95};
 inline const std::array<std::string, 5> labels{"1B", "1T", "2B", "1C", "2T"};
 /// Half a unit of the last digit given, relative: below this an error is not resolved.

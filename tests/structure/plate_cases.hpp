@@ -1,6 +1,6 @@
 #pragma once
 // Plates for the structure tests: structured triangle meshes of rectangles and trapezoids (no
-// dependence on wingmesh), the wing planforms of WINGS.md, and small helpers.
+// dependence on wingmesh), the wing planforms of docs/wings.md, and small helpers.
 #include <cmath>
 #include <numbers>
 
@@ -46,7 +46,7 @@ inline PlateMesh rectangle(double chord, double span, int n_chord, int n_span, b
   return trapezoid(chord, chord, span, 0.0, n_chord, n_span, clamp_root);
 }
 
-/// A WINGS.md planform in metres (c_r = 1 m): semispan and leading-edge sweep and taper.
+/// A docs/wings.md planform in metres (c_r = 1 m): semispan and leading-edge sweep and taper.
 struct Planform {
   const char* name;
   double semispan, le_sweep_deg, taper, tunnel_thickness;

@@ -1,4 +1,4 @@
-// The plate element (VALIDATION.md Structure 1 and the rigid-body part of 2): CST and DST patch
+// The plate element (docs/verification.md Structure 1 and the rigid-body part of 2): CST and DST patch
 // tests on an irregular patch, rigid-body motions, element rank, and the thin-plate limit of the
 // DST (a Timoshenko cantilever strip and a simply supported square plate, h/L down to 1e-5, with
 // no shear locking).
@@ -141,7 +141,7 @@ BOOST_AUTO_TEST_CASE(dst_element_reproduces_constant_curvature_exactly) {
 
 BOOST_AUTO_TEST_CASE(dst_patch_reproduces_constant_curvature) {
   const ConstantCurvature field;
-  // Thin plates (the regime of the wings and of every test of VALIDATION.md): exact on an
+  // Thin plates (the regime of the wings and of every test of docs/verification.md): exact on an
   // irregular patch. Any thickness: exact on a patch of square cells.
   BOOST_TEST(patch_error(irregular_patch(), testing::aluminium(1e-6), field) < 1e-11);
   BOOST_TEST(patch_error(testing::rectangle(1.0, 1.0, 4, 4, false), testing::aluminium(0.3), field) < 1e-12);

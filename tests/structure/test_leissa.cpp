@@ -1,4 +1,4 @@
-// The cantilever square plate on converged meshes (VALIDATION.md Structure 3): the first five
+// The cantilever square plate on converged meshes (docs/verification.md Structure 3): the first five
 // frequency parameters within 1 % of the converged thin-plate values at 32 x 32 cells, errors
 // falling with refinement (until below the reference's last digit), labels 1B, 1T, 2B, 1C, 2T.
 #include <boost/test/unit_test.hpp>

@@ -1,4 +1,4 @@
-// Natural modes (VALIDATION.md Structure 2 and 3): a free plate has exactly six zero-frequency
+// Natural modes (docs/verification.md Structure 2 and 3): a free plate has exactly six zero-frequency
 // modes; the modes are M-orthonormal and K-orthogonal; the cantilever square plate of Leissa on a
 // coarse mesh (the converged-mesh version is the validation test test_leissa.cpp) with its labels.
 #include <Eigen/Eigenvalues>

@@ -1,4 +1,4 @@
-// The two wing plates of WINGS.md (tunnel-model thickness, aluminium, c_r = 1 m) on structured
+// The two wing plates of docs/wings.md (tunnel-model thickness, aluminium, c_r = 1 m) on structured
 // meshes of their trapezoids at two resolutions (16 x 16 and 24 x 24 cells, 289 and 625 nodes):
 // the first four frequencies move by less than 1 % between them, and the first four modes are
 // first bending, first torsion, second bending, second torsion.

@@ -1,6 +1,6 @@
 #pragma once
 // The one command-line frame every program shares (options by CLI11, --config TOML file,
-// --version, --quiet, exit statuses of ARCHITECTURE.md, one-line errors naming the fault).
+// --version, --quiet, exit statuses of docs/architecture.md, one-line errors naming the fault).
 // A program declares its options on `app()`, then hands its body to `run()`.
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 // The closed, tagged boundary triangulation the volume mesher fills, and its readers.
-// Tags follow WINGS.md: 1 wing, 2 inflow, 3 outflow, 4 root wall (y = 0), 5 far wall, 6 floor,
+// Tags follow docs/wings.md: 1 wing, 2 inflow, 3 outflow, 4 root wall (y = 0), 5 far wall, 6 floor,
 // 7 ceiling; any positive integer is accepted from a file.
 #include <string>
 #include <vector>

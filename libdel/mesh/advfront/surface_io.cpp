@@ -70,7 +70,7 @@ void check_indices(const Surface& s) {
                   s.source << ": triangle " << t + 1 << " names vertex " << s.tris(t, k) + 1
                            << " but the file has " << n << " vertices");
     DEL_REQUIRE(s.tags[t] > 0, s.source << ": triangle " << t + 1 << " has tag " << s.tags[t]
-                                        << "; face tags must be positive (WINGS.md: 1 wing ... 7 ceiling)");
+                                        << "; face tags must be positive (docs/wings.md: 1 wing ... 7 ceiling)");
   }
   DEL_REQUIRE(s.tris.rows() > 0, s.source << ": no triangles found");
 }

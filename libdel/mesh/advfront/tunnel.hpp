@@ -1,5 +1,5 @@
 #pragma once
-// Tunnel mode: the closed boundary of the air in the tunnel box around the wing (WINGS.md).
+// Tunnel mode: the closed boundary of the air in the tunnel box around the wing (docs/wings.md).
 // The wing surface comes from wing.h5 unchanged (not a node moved, added or dropped); the six
 // box faces are meshed in 2-D with sizes graded from the wing, and the root wall y = 0 gets a
 // hole whose edges are exactly the wing's root-loop edges.
@@ -12,7 +12,7 @@
 
 namespace del::advfront {
 
-/// A named sizing of WINGS.md. In tunnel mode the growth rate is chosen for the node count
+/// A named sizing of docs/wings.md. In tunnel mode the growth rate is chosen for the node count
 /// (node_estimate.hpp), so that a named resolution means the same budget on any wing; in
 /// surface mode, and as the start of that search, the nominal growth is used.
 struct Resolution {

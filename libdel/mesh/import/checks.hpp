@@ -1,5 +1,5 @@
 #pragma once
-// The checks an imported mesh passes before anything is written (issue #8), in this order:
+// The checks an imported mesh passes before anything is written, in this order:
 // no unused node, no duplicate node, no zero-volume cell (negative cells are re-oriented and
 // counted), the tagged boundary triangles closed and manifold (every edge in exactly two of
 // them, one fan of them around every node), every boundary face of the cells one tagged

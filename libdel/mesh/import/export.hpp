@@ -1,7 +1,7 @@
 #pragma once
 // mesh.h5 back out to the formats the import reads: Gmsh .msh 2.2 / 4.1 (ASCII or binary) and
 // SU2 .su2, for round-trip tests and for running another solver on exactly the same mesh.
-// Boundary groups are the face tags, named as WINGS.md names them (tag_map.hpp: wing, inflow,
+// Boundary groups are the face tags, named as docs/wings.md names them (tag_map.hpp: wing, inflow,
 // ..., ceiling; tag_N otherwise); coordinates are written so that they read back bit for bit.
 #include <string>
 

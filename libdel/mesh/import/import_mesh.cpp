@@ -11,7 +11,7 @@
 namespace del::meshimport {
 namespace {
 
-constexpr int kWingTag = 1;  // WINGS.md
+constexpr int kWingTag = 1;  // docs/wings.md
 
 std::array<int, 3> sorted3(std::array<int, 3> f) {
   std::sort(f.begin(), f.end());

@@ -12,7 +12,7 @@
 namespace del::meshimport {
 namespace {
 
-// WINGS.md, "The fluid domain": 1 wing, 2 inflow (x min), 3 outflow (x max), 4 root wall
+// docs/wings.md, "The fluid domain": 1 wing, 2 inflow (x min), 3 outflow (x max), 4 root wall
 // (y = 0), 5 far wall (y max), 6 floor (z min), 7 ceiling (z max). "root" and "symmetry" are
 // accepted for the root wall, the plane of symmetry of a half-wing case.
 const std::vector<std::pair<std::string, int>>& known_names() {
@@ -48,7 +48,7 @@ std::vector<TagRule> parse_tag_rules(const std::vector<std::string>& items) {
     DEL_REQUIRE(eq != std::string::npos && eq > 0 && as_int(item.substr(eq + 1), r.tag),
                 "--tag '" << item << "': expected NAME=TAG with TAG an integer, e.g. --tag farfield=2");
     r.group = item.substr(0, eq);
-    DEL_REQUIRE(r.tag >= 1 && r.tag <= 31, "--tag '" << item << "': face tags are 1..31 (WINGS.md: 1 wing ... 7 ceiling)");
+    DEL_REQUIRE(r.tag >= 1 && r.tag <= 31, "--tag '" << item << "': face tags are 1..31 (docs/wings.md: 1 wing ... 7 ceiling)");
     rules.push_back(r);
   }
   return rules;

@@ -1,7 +1,7 @@
 #pragma once
 // Face tags of an imported mesh's boundary triangles, from the names or numbers of their
 // groups (Gmsh physical groups, SU2 markers) and the explicit rules of `--tag NAME=TAG`.
-// The names of WINGS.md's tags are known: wing 1, inflow 2, outflow 3, root_wall 4, far_wall
+// The names of docs/wings.md's tags are known: wing 1, inflow 2, outflow 3, root_wall 4, far_wall
 // 5, floor 6, ceiling 7 (exporters write these names).
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@
 
 namespace del::meshimport {
 
-/// Name of a WINGS.md face tag ("wing", ... "ceiling"), or "tag_N" for another tag.
+/// Name of a docs/wings.md face tag ("wing", ... "ceiling"), or "tag_N" for another tag.
 std::string tag_name(int tag);
 
 struct TagRule {
@@ -27,7 +27,7 @@ struct TagMapping {
 };
 
 /// For each group, in this order: an explicit rule naming it (by name, case-insensitive, or
-/// by number); a WINGS.md name; a name that is a decimal number; an unnamed group's number.
+/// by number); a docs/wings.md name; a name that is a decimal number; an unnamed group's number.
 /// A group none of these give a tag, a rule naming no group of the file, and a tag outside
 /// 1..31 (node_tags has one bit per tag) are refused with exit 3.
 TagMapping map_tags(const VolumeMesh& m, const std::vector<TagRule>& rules);

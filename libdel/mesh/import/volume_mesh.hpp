@@ -1,7 +1,7 @@
 #pragma once
 // A tetrahedral volume mesh as a file gives it, before any check: nodes, cells, the boundary
 // triangles with the group (Gmsh physical group, SU2 marker) each belongs to, and the names of
-// the groups. Readers fill it; tag_map.hpp turns groups into the face tags of WINGS.md;
+// the groups. Readers fill it; tag_map.hpp turns groups into the face tags of docs/wings.md;
 // checks.hpp validates and orients it; import_mesh.hpp makes mesh.h5 of it.
 #include <array>
 #include <map>

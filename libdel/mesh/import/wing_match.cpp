@@ -11,7 +11,7 @@
 namespace del::meshimport {
 namespace {
 
-constexpr int kWingTag = 1;  // WINGS.md: face tag 1 is the wing
+constexpr int kWingTag = 1;  // docs/wings.md: face tag 1 is the wing
 
 std::string xyz(const Vec3& p) {
   std::ostringstream os;

@@ -1,5 +1,5 @@
 #pragma once
-// The options of `delrun`'s coupled run (issue 6; docs/run-folder.md): the wing and the air in the
+// The options of `delrun`'s coupled run (docs/run-folder.md): the wing and the air in the
 // same time step. The flow conditions and numerics are the flow run's (flow_run_options.hpp: the
 // same names, the same --conditions TOML file); the structure's are the structure-only run's
 // (kick mode and velocity, mass scaling, safety); this struct holds what only the coupled run has.
@@ -11,7 +11,7 @@
 namespace del::coupled {
 
 /// When the fluid mesh moves (`--mesh-update`).
-///   stage: every Runge-Kutta stage, as METHOD.md section 7 writes the DEL stage (five
+///   stage: every Runge-Kutta stage, as docs/method.md section 7 writes the DEL stage (five
 ///          geometries and four spring moves per step);
 ///   step:  once per step, to the end position the plate's quadratic path predicts, with every
 ///          stage's residual on the midpoint mesh and the stage masses interpolated

@@ -1,5 +1,5 @@
 #pragma once
-// `delrun mesh.h5 wing.h5 modes.h5 -o RUN`: the coupled run (issue 6; docs/run-folder.md).
+// `delrun mesh.h5 wing.h5 modes.h5 -o RUN`: the coupled run (docs/run-folder.md).
 //   1. Every input and option is read and checked (exit 3) before the run folder is touched:
 //      schemas, lineage (mesh.h5 and modes.h5 made from this wing.h5), the wing nodes of the
 //      mesh against wing.h5's surface, ranges of every condition and cadence.

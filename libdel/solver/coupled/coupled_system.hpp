@@ -1,5 +1,5 @@
 #pragma once
-// The coupled time step of the DEL method (METHOD.md section 7): the plate, the wing-surface
+// The coupled time step of the DEL method (docs/method.md section 7): the plate, the wing-surface
 // nodes, the interior mesh and the flow advanced together through the same five Runge-Kutta
 // stages. Stage k (alpha_k = 1/4, 1/6, 3/8, 1/2, 1):
 //   1. flow residual R(W(k-1)) on the mesh of stage k-1 (dissipation recomputed in stages 1-2);
@@ -17,7 +17,7 @@
 // no air the plate's energy is conserved to the scheme's (tiny) damping.
 //
 // Rigid mode: no plate and a fixed mesh; the step is then exactly FlowSolver::step (the flow-only
-// run), which the test of VALIDATION.md Coupled 1 checks bit for bit.
+// run), which the test of docs/verification.md Coupled 1 checks bit for bit.
 #include <memory>
 #include <optional>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The DEL interface between the plate and the flow (METHOD.md section 5), as the coupled stage
+// The DEL interface between the plate and the flow (docs/method.md section 5), as the coupled stage
 // uses it: the wing-surface fluid nodes (the first rows of mesh.h5, in wing.h5 order) placed from
 // a plate state, and the aerodynamic load on the plate from the flow's surface pressures.
 //
@@ -9,7 +9,7 @@
 // MeshVelocity gives it from the stage positions for all nodes alike (geometric conservation).
 // Loads: the net pressure p_lower - p_upper at the 13 Dunavant points of each plate triangle,
 // interpolated in the host surface triangles (fixed area coordinates of wing.h5), applied as a
-// follower load by corotational::FollowerPressure: the load path of the structure (issue 5).
+// follower load by corotational::FollowerPressure: the load path of the structure.
 #include <Eigen/Core>
 #include <vector>
 

@@ -163,7 +163,7 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
   c.ref_area = src.number("--ref-area", "ref_area", o.ref_area, Range::positive("m^2"), 0.0);
   c.ref_chord = src.number("--ref-chord", "ref_chord", o.ref_chord, Range::positive("m"), 0.0);
 
-  // Boundary kinds: WINGS.md defaults (1 wing = moving wall, 2 inflow / 3 outflow = far field,
+  // Boundary kinds: docs/wings.md defaults (1 wing = moving wall, 2 inflow / 3 outflow = far field,
   // 4-7 tunnel walls = slip walls), then the file's [bc] table, then --bc.
   using fluid::BoundaryKind;
   c.bc = {{1, BoundaryKind::moving_wall}, {2, BoundaryKind::far_field}, {3, BoundaryKind::far_field},

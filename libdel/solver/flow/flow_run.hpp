@@ -1,5 +1,5 @@
 #pragma once
-// `delrun` flow-only run for a rigid wing (issue 4): reads mesh.h5 (and optionally wing.h5),
+// `delrun` flow-only run for a rigid wing: reads mesh.h5 (and optionally wing.h5),
 // resolves the conditions, marches the flow steadily (local time steps to a residual drop) or
 // time-accurately (the global stable step, for a duration or a step count), and writes the run
 // folder (docs/run-folder.md): flow.h5 + flow.xdmf, history.h5, cp.png.

@@ -45,7 +45,7 @@ struct FlowRunOptions {
   long mass_sweeps = -1;
   bool lumped_mass = false;
 
-  // Boundary kinds per face tag: "TAG=KIND" overrides of the WINGS.md defaults.
+  // Boundary kinds per face tag: "TAG=KIND" overrides of the docs/wings.md defaults.
   std::vector<std::string> bc;
 
   // Force coefficient references (wing.h5 /planform when given and these are not).

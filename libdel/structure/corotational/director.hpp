@@ -1,10 +1,10 @@
 #pragma once
 // Nodal directors (deformed plate normals) as functions of the nodal rotation freedoms, and the
-// element-frame rotations read off them (METHOD.md section 4).
+// element-frame rotations read off them (docs/method.md section 4).
 //
 // The plate's rotation freedoms (beta_x, beta_y) of a node (plate.hpp) are taken as the components
 // of its *total* rotation vector theta = (-beta_y, beta_x, 0) from the reference director e_z. The
-// director is e_z turned by that finite rotation, the Rodrigues formula of METHOD.md applied to
+// director is e_z turned by that finite rotation, the Rodrigues formula of docs/method.md applied to
 // n_d = e_z with m . e_z = 0:
 //     d(beta) = (sin phi / phi) (beta_x, beta_y, 0) + (0, 0, cos phi),   phi = |beta|.
 // To first order d = (beta_x, beta_y, 1), the linear plate's director. Because d is a function of
@@ -104,7 +104,7 @@ void director(const T& bx, const T& by, Eigen::Matrix<T, 3, 1>& d, Eigen::Matrix
   jac(2, 1) = -c1 * by;
 }
 
-/// The rotations (beta_x', beta_y') of METHOD.md read off a director n = (n_x, n_y, n_z)
+/// The rotations (beta_x', beta_y') of docs/method.md read off a director n = (n_x, n_y, n_z)
 /// expressed in an element frame: (n_x, n_y) atan2(s, n_z)/s, s = sqrt(n_x^2 + n_y^2), written
 /// as (n_x, n_y) h(t)/n_z with t = s/n_z and h = atan(t)/t, so the limit s -> 0 is regular. n need
 /// not be unit (the Jacobian is the derivative of this formula in all three components).

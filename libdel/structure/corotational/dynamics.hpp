@@ -1,5 +1,5 @@
 #pragma once
-// Explicit dynamics of the nonlinear plate with the five stages of METHOD.md section 4:
+// Explicit dynamics of the nonlinear plate with the five stages of docs/method.md section 4:
 //     q(k)    = q(0)    + alpha_k dt qdot(k-1)
 //     qdot(k) = qdot(0) + alpha_k dt M^-1 F(k-1),   F = F_ext(q, t) - dU/dq,   alpha = 1/4, 1/6, 3/8, 1/2, 1
 // with M the (optionally scaled, mass.hpp) consistent mass restricted to the free freedoms and

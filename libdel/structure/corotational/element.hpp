@@ -1,5 +1,5 @@
 #pragma once
-// The corotational plate triangle (METHOD.md section 4): element frame from the current corner
+// The corotational plate triangle (docs/method.md section 4): element frame from the current corner
 // positions, local deformations from the frame and the nodal directors, strain energy of the
 // CST membrane + DST bending/shear with the von Karman terms, internal force as the exact
 // gradient of that energy with respect to the 15 global element freedoms.
@@ -7,7 +7,7 @@
 // Element freedoms, node-major as in libdel/structure (plate.hpp): per corner the displacement
 // (u, v, w) along global x, y, z and the rotation freedoms (beta_x, beta_y) of director.hpp.
 //
-// Kinematics (METHOD.md): e_x' = R21/|R21|, e_z' = R21 x R31/|R21 x R31|, e_y' = e_z' x e_x'.
+// Kinematics (docs/method.md): e_x' = R21/|R21|, e_z' = R21 x R31/|R21 x R31|, e_y' = e_z' x e_x'.
 // In this frame the corners are (0, 0), (l, 0), (a, b), so the membrane deformation is
 //     p_a = (u2', u3', v3') = (l - l0, a - a0, b - b0)      (0 subscript: reference shape)
 // and every w' is zero; the corner rotations are beta_i' = frame_rotations([e] d_i). A rigid motion

@@ -1,7 +1,7 @@
 #pragma once
 // The internal force of the corotational triangle for the explicit time loop: the same energy and
 // the same exact gradient as element_force (element.hpp), in double precision, arranged for
-// speed (issue 5: the five force evaluations of a step are two thirds of its cost).
+// speed (the five force evaluations of a step are two thirds of its cost).
 //
 // Differences from element_force, none of which changes the result beyond round-off:
 // - the nodal positions and directors (with their Jacobians dd/dbeta) come precomputed once per

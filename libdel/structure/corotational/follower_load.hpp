@@ -1,5 +1,5 @@
 #pragma once
-// The aerodynamic load on the plate (METHOD.md section 5): a pressure difference
+// The aerodynamic load on the plate (docs/method.md section 5): a pressure difference
 // dp = p_lower - p_upper given at the 13 points of Dunavant's degree-7 rule of every plate
 // triangle acts along the triangle's *current* normal (a follower load) on its current area and is
 // distributed to the corners by the linear shape functions L_i:

@@ -2,7 +2,7 @@
 // The plate's mass for the explicit integration and the stable step of the five-stage scheme.
 //
 // The mass is libdel/structure's consistent M (assemble_mass: the matrix of modes.h5), with an
-// optional selective scaling, the stable-step remedy of issue 5 (see README.md, "Stable step"):
+// optional selective scaling, the stable-step remedy (see README.md, "Stable step"):
 // the rotary-inertia rows and columns (beta_x, beta_y) multiplied by `rotary`, the in-plane ones
 // (u, v) by `in_plane`. The consistent M couples a field only with itself (plate_mass), so the
 // scaled matrix stays symmetric positive definite. Scaling the rotary inertia raises the
@@ -37,7 +37,7 @@ struct MassScaling {
 structure::SparseMatrix scaled_mass(const structure::PlateMesh& mesh, const structure::PlateMaterial& material,
                                     const MassScaling& scaling);
 
-/// Imaginary-axis stability bound of the five-stage scheme of METHOD.md (alpha = 1/4, 1/6, 3/8,
+/// Imaginary-axis stability bound of the five-stage scheme of docs/method.md (alpha = 1/4, 1/6, 3/8,
 /// 1/2, 1): its amplification polynomial 1 + z + z^2/2 + 3 z^3/16 + z^4/32 + z^5/128 has
 /// |P(i y)| <= 1 exactly for |y| <= 4 (computed; tests/corotational checks it), so an undamped
 /// oscillation of circular frequency omega is stable for omega dt <= 4.
