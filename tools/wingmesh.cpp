@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     const auto def = del::geometry::read_wing_definition(input);
     const auto model = del::coupling::build_wing_model(def, opt);
 
-    del::io::OutputFile out(output, del::coupling::wing_schema, del::coupling::wing_schema_version, ctx.provenance);
+    del::io::OutputFile out(output, del::io::schema::wing, ctx.provenance);
     del::coupling::write_wing_file(model, read_text(input), out);
     out.commit();
     const std::string xdmf = xdmf_path_for(output);

@@ -8,8 +8,10 @@
 
 namespace del::coupling {
 
-inline constexpr const char* wing_schema = "del.wing";
-inline constexpr int wing_schema_version = 1;
+// Deprecated aliases of the registry (libdel/io/schemas.hpp), kept while tests/coupling names
+// them; new code uses io::schema::wing.
+inline constexpr const char* wing_schema = io::schema::wing.name;
+inline constexpr int wing_schema_version = io::schema::wing.version;
 
 /// Writes every dataset of docs/wing.md into `out` (not committed here).
 /// `wing_text`: the wing definition file as read, kept for reproducibility.

@@ -15,7 +15,7 @@ HistoryWriter::HistoryWriter(const std::string& path, const HistoryLayout& layou
   DEL_CHECK(!layout.columns.empty() && layout.columns.front() == "time",
             path << ": the first history column must be 'time'");
   const auto& r = file_->root();
-  write_contract(r, "del.history", 1, new_uuid(), prov);
+  write_contract(r, schema::history.name, schema::history.version, new_uuid(), prov);
   for (const auto& [role, in] : inputs) {
     r.set_attr("input." + role + ".uuid", in->uuid());
     r.set_attr("input." + role + ".path", in->path());

@@ -3,6 +3,8 @@
 // "File contract"). A writer stamps its file with the schema; a reader opens it with the same
 // constant and refuses a file of another kind or of a newer version. Each product's page in docs/
 // describes the datasets of that version.
+#include <string>
+
 namespace del::io {
 
 /// A product kind: `name` as stored in the file's `schema` attribute ("del.mesh/1"), `version` the
@@ -22,6 +24,9 @@ inline constexpr Schema history{"del.history", 1};        ///< delrun: time seri
 inline constexpr Schema checkpoint{"del.checkpoint", 1};  ///< delrun: a coupled run's restart state (docs/coupled-run.md)
 inline constexpr Schema modal_ke{"del.modal-ke", 1};      ///< modal-ke: kinetic energy per mode (docs/modal-ke.md)
 inline constexpr Schema verdict{"del.verdict", 1};        ///< classify: the verdict, JSON (docs/verdict.md)
+
+/// The `schema` value a file carries, "<name>/<version>" (the JSON verdict's "schema" key).
+inline std::string stamp(const Schema& s) { return std::string(s.name) + "/" + std::to_string(s.version); }
 }  // namespace schema
 
 }  // namespace del::io

@@ -8,7 +8,9 @@
 
 namespace del::par {
 
-inline constexpr const char* partition_schema = "del.partition";
+// Deprecated alias of the registry (libdel/io/schemas.hpp), kept while tests/partition names it;
+// new code uses io::schema::partition.
+inline constexpr const char* partition_schema = io::schema::partition.name;
 
 void write_partition(const io::OutputFile& out, const Partition& p);
 /// Reads the whole partition; `mesh` (when given) must be the file it was made from, and

@@ -11,9 +11,6 @@
 
 namespace del::post {
 
-inline constexpr const char* history_schema = "del.history";
-inline constexpr const char* modal_ke_schema = "del.modal-ke";
-
 struct History {
   std::vector<std::string> columns;
   Eigen::MatrixXd series;  ///< n x c

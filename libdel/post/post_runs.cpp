@@ -12,8 +12,8 @@
 namespace del::post {
 
 double run_modal_ke(const ModalKeOptions& o, const io::Provenance& prov, const Log& log) {
-  const io::InputFile hist(o.history, history_schema, 1);
-  const io::InputFile modes(o.modes, "del.modes", 1);
+  const io::InputFile hist(o.history, io::schema::history);
+  const io::InputFile modes(o.modes, io::schema::modes);
   // Both must come from the same wing: the DOF numbering is that wing's plate mesh.
   const std::string hw = hist.input_uuid("wing"), mw = modes.input_uuid("wing");
   DEL_REQUIRE(!hw.empty() && hw == mw, o.history << " was made from wing " << (hw.empty() ? "(none recorded)" : hw)
@@ -32,7 +32,7 @@ double run_modal_ke(const ModalKeOptions& o, const io::Provenance& prov, const L
   const std::size_t n = dv[0];
   DEL_REQUIRE(n > 0, o.history << ": /state holds no samples yet");
 
-  io::OutputFile out(o.output, modal_ke_schema, 1, prov);
+  io::OutputFile out(o.output, io::schema::modal_ke, prov);
   out.add_input("history", hist);
   out.add_input("modes", modes);
   // The wing lineage passes through, so classify can check a modal-ke against its history.
@@ -80,11 +80,11 @@ double run_modal_ke(const ModalKeOptions& o, const io::Provenance& prov, const L
 }
 
 Verdict run_classify(const ClassifyRunOptions& o, const io::Provenance& prov, const Log& log) {
-  const io::InputFile hist(o.history, history_schema, 1);
+  const io::InputFile hist(o.history, io::schema::history);
   const History h = read_history_series(hist);
   std::optional<ModalEnergies> modal;
   if (!o.modal_ke.empty()) {
-    const io::InputFile mk(o.modal_ke, modal_ke_schema, 1);
+    const io::InputFile mk(o.modal_ke, io::schema::modal_ke);
     mk.require_made_from("history", hist);
     modal = read_modal_energies(mk);
   }
@@ -102,7 +102,7 @@ Verdict run_classify(const ClassifyRunOptions& o, const io::Provenance& prov, co
   const Verdict v = classify(t, plunge, pitch, modal ? &*modal : nullptr, co);
 
   nlohmann::json j = to_json(v, co);
-  j["schema"] = "del.verdict/1";
+  j["schema"] = io::schema::stamp(io::schema::verdict);
   j["history"] = {{"path", o.history}, {"uuid", hist.uuid()}};
   if (!o.modal_ke.empty()) j["modal_ke"] = o.modal_ke;
   j["producer"] = prov.program;

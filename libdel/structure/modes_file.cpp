@@ -80,7 +80,7 @@ std::string modes_table(const PlateModes& modes) {
 
 PlateModes run_modes(const ModesOptions& options, const io::Provenance& provenance, const Log& log) {
   DEL_REQUIRE(options.count >= 1, "--count " << options.count << ": expected at least 1 mode");
-  const io::InputFile wing(options.wing, wing_schema, wing_schema_version);
+  const io::InputFile wing(options.wing, io::schema::wing);
   const Plate plate = read_plate(wing);
   const auto& mat = plate.material;
   char buf[200];
@@ -97,7 +97,7 @@ PlateModes run_modes(const ModesOptions& options, const io::Provenance& provenan
   if (modes.omega.size() < options.count)
     log.note("only " + std::to_string(modes.omega.size()) + " modes exist on this mesh");
 
-  io::OutputFile out(options.output, modes_schema, modes_schema_version, provenance);
+  io::OutputFile out(options.output, io::schema::modes, provenance);
   out.add_input("wing", wing);
   write_modes(out, plate.mesh, modes);
   out.commit();

@@ -9,10 +9,12 @@
 
 namespace del::structure {
 
-inline constexpr const char* wing_schema = "del.wing";
-inline constexpr int wing_schema_version = 1;
-inline constexpr const char* modes_schema = "del.modes";
-inline constexpr int modes_schema_version = 1;
+// Deprecated aliases of the registry (libdel/io/schemas.hpp), kept while code outside this folder
+// still names them; new code uses io::schema::wing and io::schema::modes.
+inline constexpr const char* wing_schema = io::schema::wing.name;
+inline constexpr int wing_schema_version = io::schema::wing.version;
+inline constexpr const char* modes_schema = io::schema::modes.name;
+inline constexpr int modes_schema_version = io::schema::modes.version;
 
 struct Plate {
   PlateMesh mesh;

@@ -8,8 +8,9 @@
 
 namespace del::advfront {
 
-inline constexpr const char* kMeshSchema = "del.mesh";
-inline constexpr int kMeshVersion = 1;
+// Deprecated aliases of the registry (libdel/io/schemas.hpp); new code uses io::schema::mesh.
+inline constexpr const char* kMeshSchema = io::schema::mesh.name;
+inline constexpr int kMeshVersion = io::schema::mesh.version;
 
 struct MeshInfo {
   int n_fixed_nodes = 0;        ///< leading node block kept in input order

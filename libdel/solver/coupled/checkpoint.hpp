@@ -15,8 +15,9 @@
 
 namespace del::coupled {
 
-inline constexpr const char* checkpoint_schema = "del.checkpoint";
-inline constexpr int checkpoint_version = 1;
+// Deprecated aliases of the registry (libdel/io/schemas.hpp); new code uses io::schema::checkpoint.
+inline constexpr const char* checkpoint_schema = io::schema::checkpoint.name;
+inline constexpr int checkpoint_version = io::schema::checkpoint.version;
 
 struct CheckpointExtras {
   long series_rows = 0, state_rows = 0;  ///< history.h5 rows written up to this state

@@ -11,8 +11,9 @@
 
 namespace del::flowrun {
 
-inline constexpr const char* flow_schema = "del.flow";
-inline constexpr int flow_version = 1;
+// Deprecated aliases of the registry (libdel/io/schemas.hpp); new code uses io::schema::flow.
+inline constexpr const char* flow_schema = io::schema::flow.name;
+inline constexpr int flow_version = io::schema::flow.version;
 
 /// Where a run stands (the attributes of flow.h5 that a restart continues from).
 struct RunPoint {
