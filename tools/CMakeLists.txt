@@ -6,7 +6,7 @@ target_link_libraries(del_cli PUBLIC del_io CLI11::CLI11 PRIVATE del_warnings)
 # The libdel libraries each program needs (programs not listed link all of libdel).
 set(classify_LIBS del_post)
 set(modal-ke_LIBS del_post)
-set(partition_LIBS del_parallel)
+set(partition_LIBS del_parallel del_advfront)
 
 file(GLOB tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${tool_sources})

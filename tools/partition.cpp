@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "libdel/io/product.hpp"
+#include "libdel/mesh/advfront/mesh_reader.hpp"
 #include "libdel/parallel/partition_file.hpp"
 #include "tools/common/cli.hpp"
 
@@ -27,19 +28,15 @@ int main(int argc, char** argv) {
   app.add_option("--parts", parts, "Number of slabs N = MPI ranks of the runs")->capture_default_str()->check(CLI::Range(1, 4096));
   app.add_option("--ghost-layers", layers, "Ghost layers L (1 to 4)")->capture_default_str()->check(CLI::Range(1, 4));
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
-    const del::io::InputFile mesh(mesh_path, "del.mesh", 1);
-    del::h5::Dims dn, dt;
-    const auto nodes = mesh.root().read<double>("nodes", {0, 3}, &dn);
-    const auto tets = mesh.root().read<std::int32_t>("tets", {0, 4}, &dt);
-    const del::Points3 x = Eigen::Map<const del::Points3>(nodes.data(), static_cast<Eigen::Index>(dn[0]), 3);
-    const del::Tets t = Eigen::Map<const del::Tets>(tets.data(), static_cast<Eigen::Index>(dt[0]), 4);
+    const del::io::InputFile mesh(mesh_path, del::io::schema::mesh);
+    const auto m = del::advfront::read_mesh(mesh, del::advfront::MeshParts::volume);
     const del::Timer timer;
-    const auto p = del::par::partition_slabs(x, t, parts, layers);
-    del::io::OutputFile out(out_path, del::par::partition_schema, 1, ctx.provenance);
+    const auto p = del::par::partition_slabs(m.nodes, m.tets, parts, layers);
+    del::io::OutputFile out(out_path, del::io::schema::partition, ctx.provenance);
     out.add_input("mesh", mesh);
     del::par::write_partition(out, p);
     out.commit();
-    ctx.log.result("partition: " + std::to_string(dn[0]) + " nodes, " + std::to_string(dt[0]) + " tets into " +
+    ctx.log.result("partition: " + std::to_string(m.nodes.rows()) + " nodes, " + std::to_string(m.tets.rows()) + " tets into " +
                    std::to_string(parts) + " slabs x " + std::to_string(layers) + " ghost layers (" +
                    std::to_string(timer.seconds()) + " s)");
     for (int r = 0; r < parts; ++r) {

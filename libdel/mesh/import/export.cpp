@@ -8,6 +8,7 @@
 
 #include "libdel/core/error.hpp"
 #include "libdel/io/product.hpp"
+#include "libdel/mesh/advfront/mesh_reader.hpp"
 #include "libdel/mesh/import/tag_map.hpp"
 
 namespace del::meshimport {
@@ -219,26 +220,25 @@ void write_gmsh41(Out& o, const VolumeMesh& m, bool binary) {
 }  // namespace
 
 VolumeMesh read_mesh_h5(const std::string& path) {
-  const io::InputFile f(path, "del.mesh", 1);
-  const auto& r = f.root();
-  const auto x = r.read<double>("nodes", {0, 3});
-  const auto t = r.read<std::int32_t>("tets", {0, 4});
-  const auto bf = r.read<std::int32_t>("boundary/faces", {0, 3});
-  const auto tags = r.read<std::int32_t>("boundary/tags", {bf.size() / 3});
+  const io::InputFile f(path, io::schema::mesh);
+  const advfront::MeshData file = advfront::read_mesh(f, advfront::MeshParts::with_boundary);
+  const auto& x = file.nodes;
+  const auto& t = file.tets;
+  const auto& bf = file.boundary_faces;
   VolumeMesh m;
   m.source = path;
   m.format = "mesh.h5";
-  m.nodes.resize(x.size() / 3);
+  m.nodes.resize(static_cast<std::size_t>(x.rows()));
   m.node_ids.resize(m.nodes.size());
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    m.nodes[i] = Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-    m.node_ids[i] = static_cast<long long>(i);
+  for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    m.nodes[static_cast<std::size_t>(i)] = Vec3(x(i, 0), x(i, 1), x(i, 2));
+    m.node_ids[static_cast<std::size_t>(i)] = static_cast<long long>(i);
   }
-  m.tets.resize(t.size() / 4);
-  for (std::size_t c = 0; c < m.tets.size(); ++c) m.tets[c] = {t[4 * c], t[4 * c + 1], t[4 * c + 2], t[4 * c + 3]};
-  m.tris.resize(bf.size() / 3);
-  for (std::size_t c = 0; c < m.tris.size(); ++c) m.tris[c] = {bf[3 * c], bf[3 * c + 1], bf[3 * c + 2]};
-  m.tri_group.assign(tags.begin(), tags.end());
+  m.tets.resize(static_cast<std::size_t>(t.rows()));
+  for (Eigen::Index c = 0; c < t.rows(); ++c) m.tets[static_cast<std::size_t>(c)] = {t(c, 0), t(c, 1), t(c, 2), t(c, 3)};
+  m.tris.resize(static_cast<std::size_t>(bf.rows()));
+  for (Eigen::Index c = 0; c < bf.rows(); ++c) m.tris[static_cast<std::size_t>(c)] = {bf(c, 0), bf(c, 1), bf(c, 2)};
+  m.tri_group.assign(file.boundary_tags.begin(), file.boundary_tags.end());
   for (int g : m.tri_group) m.group_names[g] = tag_name(g);
   return m;
 }

@@ -1,23 +1,20 @@
 #include "libdel/solver/flow/flow_mesh.hpp"
 
 #include <set>
+#include <utility>
 
 #include "libdel/core/error.hpp"
+#include "libdel/mesh/advfront/mesh_reader.hpp"
 
 namespace del::flowrun {
 
 FlowMesh read_flow_mesh(const io::InputFile& mesh, const FlowConditions& c) {
-  const auto& r = mesh.root();
+  advfront::MeshData file = advfront::read_mesh(mesh, advfront::MeshParts::with_boundary);
   FlowMesh m;
-  h5::Dims d;
-  const auto x = r.read<double>("nodes", {0, 3}, &d);
-  m.x = Eigen::Map<const Points3>(x.data(), static_cast<Eigen::Index>(d[0]), 3);
-  const auto t = r.read<std::int32_t>("tets", {0, 4}, &d);
-  m.tets = Eigen::Map<const Tets>(t.data(), static_cast<Eigen::Index>(d[0]), 4);
-  const auto f = r.read<std::int32_t>("boundary/faces", {0, 3}, &d);
-  const auto nf = d[0];
-  m.faces.tri = Eigen::Map<const Tris>(f.data(), static_cast<Eigen::Index>(nf), 3);
-  m.faces.tag = r.read<std::int32_t>("boundary/tags", {nf});
+  m.x = std::move(file.nodes);
+  m.tets = std::move(file.tets);
+  m.faces.tri = std::move(file.boundary_faces);
+  m.faces.tag = std::move(file.boundary_tags);
   DEL_REQUIRE(m.x.rows() > 0 && m.tets.rows() > 0, mesh.path() << ": the mesh has no nodes or no tetrahedra");
 
   const std::set<int> present(m.faces.tag.begin(), m.faces.tag.end());

@@ -19,7 +19,7 @@ struct FlowMesh {
   fluid::BoundaryFaces faces;  ///< tags of /boundary/tags, kinds from the conditions
 };
 
-/// Reads /nodes, /tets, /boundary/faces and /boundary/tags; maps every tag to its kind and
+/// Reads /nodes, /tets, /boundary/faces and /boundary/tags (advfront::read_mesh); maps every tag to its kind and
 /// refuses (exit 3) a tag of the mesh without a kind and a --bc tag the mesh does not have.
 [[nodiscard]] FlowMesh read_flow_mesh(const io::InputFile& mesh, const FlowConditions& c);
 
