@@ -26,7 +26,7 @@ BOOST_AUTO_TEST_CASE(a_killed_writer_keeps_what_it_flushed) {
   int status = 0;
   waitpid(pid, &status, 0);
   {
-    InputFile in(path, "del.history", 1);
+    InputFile in(path, schema::history);
     del::h5::Dims d;
     const auto v = in.root().read<double>("series", {0, 2}, &d);
     BOOST_TEST(d[0] == 20u);  // two flushes of 10 rows; the last 5 were still buffered
@@ -50,7 +50,7 @@ BOOST_AUTO_TEST_CASE(resume_cuts_back_to_the_checkpoint) {
     BOOST_TEST(w.state_rows() == 3u);
     w.add_series(std::vector<double>{99, 99});
   }
-  InputFile in(path, "del.history", 1);
+  InputFile in(path, schema::history);
   del::h5::Dims d;
   const auto v = in.root().read<double>("series", {0, 2}, &d);
   BOOST_TEST(d[0] == 13u);
