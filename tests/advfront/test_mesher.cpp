@@ -50,7 +50,7 @@ BOOST_AUTO_TEST_CASE(cube_fills_its_volume) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 1.0, 1e-10);
   // Quality: a uniform size field inside a cube is the easy case; with edge removal and
   // smoothing no cell is under 20 degrees and the 1st percentile is above the 25 degrees of
-  // issue 3.
+  // the mesh quality goals of docs/verification.md.
   print_measured("cube", r);
   BOOST_CHECK_GT(r.quality.min_dihedral, 20 * kDeg);
   BOOST_CHECK_GT(r.quality.p1_min_dihedral, 25 * kDeg);
@@ -70,7 +70,7 @@ BOOST_AUTO_TEST_CASE(sphere_in_box) {
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, 8.0 - body, 1e-10);
   BOOST_CHECK(body > 0.9 * 4.0 / 3.0 * M_PI * 0.064 && body < 4.0 / 3.0 * M_PI * 0.064);  // inscribed polyhedron
   // Graded from the sphere (size ~0.08) to the box (0.4): the gradation costs some quality at
-  // the worst cell (bound 12 deg), not in the bulk: the goals of issue 3, p1 >= 25 deg and
+  // the worst cell (bound 12 deg), not in the bulk: the mesh quality goals of docs/verification.md, p1 >= 25 deg and
   // mean radius ratio >= 0.80.
   print_measured("sphere in box", r);
   BOOST_CHECK_GT(r.quality.min_dihedral, 12 * kDeg);
