@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iostream>
 
+#include <unistd.h>
+
 namespace del {
 
 void Log::note(const std::string& text) const {
@@ -13,32 +15,68 @@ void Log::result(const std::string& text) const { std::cout << text << '\n'; }
 
 void Log::error(const std::string& text) const { std::cerr << program_ << ": error: " << text << std::endl; }
 
-Progress::Progress(const Log& log, std::string what, long total, double interval_s)
-    : log_(log), what_(std::move(what)), total_(total), interval_s_(interval_s),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+Progress::Progress(const Log& log, std::string what, double total, double start, double interval_s, double log_percent)
+    : log_(log), what_(std::move(what)), total_(total), start_(start), interval_s_(interval_s), log_percent_(log_percent),
+      terminal_(isatty(STDERR_FILENO) == 1), t0_(std::chrono::steady_clock::now()), last_(t0_) {
+  const double p0 = total_ > 0 ? 100.0 * start_ / total_ : 0.0;
+  next_mark_ = (std::floor(p0 / log_percent_) + 1) * log_percent_;
+}
 
-void Progress::update(long done) {
-  if (log_.quiet()) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_).count() < interval_s_) return;
-  last_ = now;
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = done > 0 ? done / elapsed : 0.0;
-  const double left = rate > 0 ? (total_ - done) / rate : NAN;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s: %5.1f %% (%ld/%ld, %.3g/s, %.0f s left)", what_.c_str(),
-                total_ > 0 ? 100.0 * done / total_ : 0.0, done, total_, rate, left);
-  log_.note(buf);
+Progress::~Progress() {
+  // A run that throws leaves its live line open: end it so the error starts on a line of its own.
+  if (open_line_) std::cerr << '\n' << std::flush;
+}
+
+std::string Progress::line(double done, const std::string& detail) const {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  const double rate = done > start_ && elapsed > 0 ? (done - start_) / elapsed : 0.0;
+  char buf[160];
+  if (finished_) {
+    std::snprintf(buf, sizeof buf, "%s: done in %.1f s", what_.c_str(), elapsed);
+  } else {
+    const double pct = total_ > 0 ? 100.0 * done / total_ : 0.0;
+    const double left = rate > 0 ? (total_ - done) / rate : -1.0;
+    char eta[48];
+    if (left < 0) std::snprintf(eta, sizeof eta, "time left unknown");
+    else if (left < 120) std::snprintf(eta, sizeof eta, "%.0f s left", left);
+    else if (left < 7200) std::snprintf(eta, sizeof eta, "%.1f min left", left / 60);
+    else std::snprintf(eta, sizeof eta, "%.1f h left", left / 3600);
+    std::snprintf(buf, sizeof buf, "%s: %5.1f %%, %s", what_.c_str(), pct, eta);
+  }
+  return detail.empty() ? std::string(buf) : std::string(buf) + "; " + detail;
+}
+
+void Progress::write(const std::string& text, bool final) {
+  if (terminal_) {
+    // Carriage return and erase to the end of the line: the line rewrites itself.
+    std::cerr << '\r' << log_.program() << ": " << text << "\033[K";
+    if (final) std::cerr << '\n';
+    std::cerr << std::flush;
+    open_line_ = !final;
+  } else {
+    log_.note(text);
+  }
   printed_ = true;
 }
 
-void Progress::finish() {
-  if (log_.quiet() || !printed_) return;
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s: done in %.1f s", what_.c_str(), elapsed);
-  log_.note(buf);
+void Progress::update(double done, const std::string& detail) {
+  if (log_.quiet() || finished_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (terminal_) {
+    if (printed_ && std::chrono::duration<double>(now - last_).count() < interval_s_) return;
+  } else {
+    const double pct = total_ > 0 ? 100.0 * done / total_ : 0.0;
+    if (pct < next_mark_) return;
+    next_mark_ = (std::floor(pct / log_percent_) + 1) * log_percent_;
+  }
+  last_ = now;
+  write(line(done, detail), false);
+}
+
+void Progress::finish(const std::string& detail) {
+  if (log_.quiet() || finished_) return;
+  finished_ = true;
+  if (printed_) write(line(total_, detail), true);
 }
 
 }  // namespace del

@@ -26,20 +26,34 @@ class Log {
   bool quiet_;
 };
 
-/// Percent, rate and time left on stderr for long loops, at most every `interval` seconds.
+/// Progress of a long loop on stderr: percent, time left and the caller's detail (e.g. "1.7 of 4
+/// cycles, tip 0.012 c"). On a terminal one line that rewrites itself (at most every `interval`
+/// seconds); elsewhere (a log file, CI, a batch job) a plain line each time another `log_percent`
+/// of the work is done, so a log stays short whatever the length of the run. Nothing when quiet.
+/// The work is counted in any unit (steps, simulated seconds); `start` is the part done before
+/// this run (a resumed run), left out of the rate.
 class Progress {
  public:
-  Progress(const Log& log, std::string what, long total, double interval_s = 2.0);
-  void update(long done);
-  void finish();
+  Progress(const Log& log, std::string what, double total, double start = 0, double interval_s = 1.0,
+           double log_percent = 5.0);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  void update(double done, const std::string& detail = "");
+  /// Ends the line (on a terminal) or writes the last one, with the total time.
+  void finish(const std::string& detail = "");
 
  private:
+  [[nodiscard]] std::string line(double done, const std::string& detail) const;
+  void write(const std::string& text, bool final);
+
   const Log& log_;
   std::string what_;
-  long total_;
-  double interval_s_;
-  std::chrono::steady_clock::time_point start_, last_;
-  bool printed_ = false;
+  double total_, start_, interval_s_, log_percent_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point t0_, last_;
+  double next_mark_;  ///< percent at which the next plain line is written
+  bool printed_ = false, open_line_ = false, finished_ = false;
 };
 
 /// Wall-clock stopwatch.
