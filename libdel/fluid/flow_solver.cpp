@@ -42,8 +42,8 @@ void FlowSolver::set_mesh(const Points3& x) {
 }
 
 void FlowSolver::set_mesh(const Points3& x, const Points3& mesh_velocity) {
-  DEL_REQUIRE(mesh_velocity.rows() == x.rows(), "mesh velocity has " << mesh_velocity.rows()
-                                                << " rows for " << x.rows() << " nodes");
+  DEL_CHECK(mesh_velocity.rows() == x.rows(), "internal error: mesh velocity has " << mesh_velocity.rows()
+                                                                << " rows for " << x.rows() << " nodes");
   x_ = x;
   u_mesh_ = mesh_velocity;
   moving_ = true;
@@ -58,11 +58,11 @@ void FlowSolver::set_mesh(const Points3& x, const Points3& mesh_velocity) {
 }
 
 void FlowSolver::set_step_mesh(const Points3& x_mid, const Points3& mesh_velocity, const Points3& x_end) {
-  DEL_REQUIRE(moving_ && !mass_n_.mass_lumped.empty(),
-              "FlowSolver: set_step_mesh needs the start mesh set with set_mesh(x, u) first");
-  DEL_REQUIRE(x_mid.rows() == topo_.n_nodes && mesh_velocity.rows() == topo_.n_nodes && x_end.rows() == topo_.n_nodes,
-              "step mesh arrays have " << x_mid.rows() << ", " << mesh_velocity.rows() << ", " << x_end.rows()
-                                       << " rows for " << topo_.n_nodes << " nodes");
+  DEL_CHECK(moving_ && !mass_n_.mass_lumped.empty(),
+            "internal error: FlowSolver: set_step_mesh needs the start mesh set with set_mesh(x, u) first");
+  DEL_CHECK(x_mid.rows() == topo_.n_nodes && mesh_velocity.rows() == topo_.n_nodes && x_end.rows() == topo_.n_nodes,
+            "internal error: step mesh arrays have " << x_mid.rows() << ", " << mesh_velocity.rows() << ", " << x_end.rows()
+                                                     << " rows for " << topo_.n_nodes << " nodes");
   x_ = x_mid;
   u_mesh_ = mesh_velocity;
   refresh_geometry();
@@ -74,7 +74,7 @@ void FlowSolver::set_step_mesh(const Points3& x_mid, const Points3& mesh_velocit
 }
 
 void FlowSolver::end_step_mesh(const Points3& x_end, const Points3& u_end) {
-  DEL_REQUIRE(per_step_, "FlowSolver: end_step_mesh without set_step_mesh");
+  DEL_CHECK(per_step_, "internal error: FlowSolver: end_step_mesh without set_step_mesh");
   std::swap(mass_n_, mass_e_);
   x_ = x_end;
   u_mesh_ = u_end;
@@ -82,8 +82,8 @@ void FlowSolver::end_step_mesh(const Points3& x_end, const Points3& u_end) {
 
 void FlowSolver::update_primitives(State& w) {
   Scope t(timings.primitives);
-  DEL_REQUIRE(mesh_set_, "FlowSolver: set_mesh must be called before the state is advanced");
-  DEL_REQUIRE(w.cols() == topo_.n_nodes, "state has " << w.cols() << " nodes, mesh " << topo_.n_nodes);
+  DEL_CHECK(mesh_set_, "internal error: FlowSolver: set_mesh must be called before the state is advanced");
+  DEL_CHECK(w.cols() == topo_.n_nodes, "internal error: state has " << w.cols() << " nodes, mesh " << topo_.n_nodes);
   halo_.exchange(field(w));
   const Index bad = compute_primitives(w, opt_.gamma, prim_);
   if (bad >= 0)
@@ -120,7 +120,7 @@ void FlowSolver::apply_mass(const EdgeGeometry& m, const State& x, State& y) con
 }
 
 void FlowSolver::stage_residual(int k, State& w) {
-  DEL_REQUIRE(k >= 1 && k <= 5, "Runge-Kutta stage " << k << " is outside 1..5");
+  DEL_CHECK(k >= 1 && k <= 5, "internal error: Runge-Kutta stage " << k << " is outside 1..5");
   update_primitives(w);
   const double* um = mesh_velocity();
   if (k <= 2) {
@@ -138,7 +138,7 @@ void FlowSolver::stage_residual(int k, State& w) {
     Scope t(timings.boundary);
     boundary_flux(topo_, geom_, w, prim_, um, free_stream_, opt_.gamma, far_state_, r_);
   }
-  DEL_REQUIRE(d_.cols() == r_.cols(), "Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
+  DEL_CHECK(d_.cols() == r_.cols(), "internal error: Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
   r_ -= d_;
   if (k == 1) {
     double acc[2] = {0.0, static_cast<double>(topo_.n_owned)};
@@ -197,7 +197,7 @@ void FlowSolver::solve_mass_and_update(const State& rhs, double scale, State& w)
 }
 
 void FlowSolver::stage_update(int k, State& w, double dt) {
-  DEL_REQUIRE(k >= 1 && k <= 5, "Runge-Kutta stage " << k << " is outside 1..5");
+  DEL_CHECK(k >= 1 && k <= 5, "internal error: Runge-Kutta stage " << k << " is outside 1..5");
   const double a = rk_alpha[static_cast<std::size_t>(k - 1)] * dt;
   {
     Scope t(timings.mass);
@@ -230,7 +230,7 @@ void FlowSolver::constrain_walls(State& w) {
 }
 
 void FlowSolver::step(State& w, double dt) {
-  DEL_REQUIRE(!moving_, "FlowSolver::step(w, dt) is for a fixed mesh; use the MeshMotion overload");
+  DEL_CHECK(!moving_, "internal error: FlowSolver::step(w, dt) is for a fixed mesh; use the MeshMotion overload");
   begin_step(w);
   for (int k = 1; k <= 5; ++k) {
     stage_residual(k, w);
@@ -239,7 +239,7 @@ void FlowSolver::step(State& w, double dt) {
 }
 
 void FlowSolver::step(State& w, double t, double dt, const MeshMotion& motion) {
-  DEL_REQUIRE(moving_, "FlowSolver: set the initial moving mesh with set_mesh(x, u) first");
+  DEL_CHECK(moving_, "internal error: FlowSolver: set the initial moving mesh with set_mesh(x, u) first");
   begin_step(w);
   for (int k = 1; k <= 5; ++k) {
     stage_residual(k, w);
@@ -253,7 +253,7 @@ void FlowSolver::step(State& w, double t, double dt, const MeshMotion& motion) {
 }
 
 double FlowSolver::step_local(State& w) {
-  DEL_REQUIRE(!moving_, "local time stepping is for a fixed mesh (steady start-up)");
+  DEL_CHECK(!moving_, "internal error: local time stepping is for a fixed mesh (steady start-up)");
   (void)stable_time_step(w);  // fills dt_node_
   w0_ = w;
   double rms = 0.0;

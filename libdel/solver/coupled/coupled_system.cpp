@@ -132,7 +132,7 @@ void CoupledSystem::move_mesh(int k, double tk, double t0, double dt) {
 }
 
 void CoupledSystem::step(double dt) {
-  DEL_REQUIRE(dt > 0, "coupled step: dt = " << dt << " must be positive");
+  DEL_CHECK(dt > 0, "internal error: coupled step: dt = " << dt << " must be positive");
   start_.time = time_;
   start_.step = step_;
   start_.w = w_;
