@@ -5,3 +5,5 @@ add_subdirectory(flow)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
   add_subdirectory(coupled)
 endif()
+# delrun's three modes behind one call (the mode chosen from the inputs): libdel/solver/delrun/.
+add_subdirectory(delrun)

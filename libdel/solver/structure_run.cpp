@@ -3,35 +3,37 @@
 #include <atomic>
 #include <csignal>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 
 #include "libdel/core/error.hpp"
 #include "libdel/io/history_writer.hpp"
+#include "libdel/io/schemas.hpp"
 #include "libdel/structure/corotational/dynamics.hpp"
 #include "libdel/structure/corotational/mass.hpp"
 #include "libdel/structure/corotational/static_path.hpp"
 #include "libdel/structure/mode_table.hpp"
 #include "libdel/structure/modes_file.hpp"
 #include "libdel/solver/stop_request.hpp"
+#include "libdel/solver/wing_plate.hpp"
 
 namespace del::solver {
 
 StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::Provenance& provenance, const Log& log) {
   DEL_REQUIRE(o.kick_velocity >= 0 && std::isfinite(o.kick_velocity), "--kick-velocity " << o.kick_velocity << " must be >= 0 (m/s)");
   DEL_REQUIRE(o.tip_load >= 0 && std::isfinite(o.tip_load), "--tip-load " << o.tip_load << " must be >= 0 (N)");
-  DEL_REQUIRE(o.duration >= 0 && o.cycles > 0, "--duration must be >= 0 s and --cycles > 0");
+  DEL_REQUIRE(!o.duration || (std::isfinite(*o.duration) && *o.duration > 0), "--duration must be > 0 s");
+  DEL_REQUIRE(std::isfinite(o.cycles) && o.cycles > 0, "--cycles must be > 0");
   DEL_REQUIRE(o.safety > 0 && o.safety <= 1, "--safety " << o.safety << " outside (0, 1]");
   DEL_REQUIRE(o.rotary_scaling >= 1 && o.in_plane_scaling >= 1, "mass scaling factors must be >= 1");
   DEL_REQUIRE(o.in_plane_selective >= 0 && std::isfinite(o.in_plane_selective),
               "selective in-plane mass " << o.in_plane_selective << " must be >= 0");
   DEL_REQUIRE(o.state_every >= 1, "--state-every must be >= 1");
-  DEL_REQUIRE(o.dt >= 0, "--dt must be >= 0");
+  DEL_REQUIRE(!o.dt || (std::isfinite(*o.dt) && *o.dt > 0), "--dt must be > 0 s");
 
-  const io::InputFile wing(o.wing, structure::wing_schema, structure::wing_schema_version);
-  const io::InputFile modes_file(o.modes, structure::modes_schema, structure::modes_schema_version);
+  const io::InputFile wing(o.wing, io::schema::wing);
+  const io::InputFile modes_file(o.modes, io::schema::modes);
   modes_file.require_made_from("wing", wing);
   const structure::Plate plate = structure::read_plate(wing);
   const auto& mesh = plate.mesh;
@@ -39,24 +41,15 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   const double f1 = modes.first_bending_hz();
   const double root_chord = wing.root().open_group("planform").attr_double("root_chord");
 
-  // Tip leading- and trailing-edge nodes: the outermost span station, smallest and largest x.
-  double y_tip = -1e300;
-  for (Index i = 0; i < mesh.n_nodes(); ++i) y_tip = std::max(y_tip, mesh.nodes(i, 1));
-  Index le = -1, te = -1;
-  for (Index i = 0; i < mesh.n_nodes(); ++i) {
-    if (std::abs(mesh.nodes(i, 1) - y_tip) > 1e-9 * root_chord) continue;
-    if (le < 0 || mesh.nodes(i, 0) < mesh.nodes(le, 0)) le = i;
-    if (te < 0 || mesh.nodes(i, 0) > mesh.nodes(te, 0)) te = i;
-  }
-  DEL_REQUIRE(le >= 0 && te != le, o.wing << ": the plate has no tip chord (two nodes at the largest y)");
+  const TipChord tip = read_tip_chord(wing, mesh);
 
-  const corotational::CorotationalPlate model(mesh, plate.material);
-  const auto mass = corotational::scaled_mass(mesh, plate.material, {o.rotary_scaling, o.in_plane_scaling, o.in_plane_selective});
-  corotational::ExplicitDynamics dyn(model, mass);
-  const auto limits = corotational::highest_frequencies(structure::assemble_stiffness(mesh, plate.material), mass, dyn.dofs());
+  ExplicitPlate plate_run(plate, o);
+  const auto& model = plate_run.model();
+  auto& dyn = plate_run.dynamics();
+  const auto& limits = plate_run.limits();
   const auto physical = corotational::highest_frequencies(structure::assemble_stiffness(mesh, plate.material),
                                                           structure::assemble_mass(mesh, plate.material), dyn.dofs());
-  const double dt_stable = corotational::stable_step(limits.max(), o.safety);
+  const double dt_stable = plate_run.stable_step();
   {
     std::ostringstream os;
     os << "plate " << mesh.n_nodes() << " nodes, " << mesh.n_tris() << " triangles; highest frequencies: physical "
@@ -65,9 +58,9 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
        << o.in_plane_scaling << ", selective in-plane " << o.in_plane_selective << ": " << limits.in_plane << ", " << limits.out_of_plane << " rad/s -> " << dt_stable << " s";
     log.note(os.str());
   }
-  DEL_REQUIRE(o.dt <= dt_stable, "--dt " << o.dt << " s exceeds the stable step " << dt_stable << " s of this plate");
-  const double dt = o.dt > 0 ? o.dt : dt_stable;
-  const double duration = o.duration > 0 ? o.duration : o.cycles / f1;
+  DEL_REQUIRE(!o.dt || *o.dt <= dt_stable, "--dt " << *o.dt << " s exceeds the stable step " << dt_stable << " s of this plate");
+  const double dt = o.dt.value_or(dt_stable);
+  const double duration = o.duration.value_or(o.cycles / f1);
   DEL_REQUIRE(std::isfinite(duration) && duration > 0, "duration undefined: no first-bending frequency in " << o.modes);
 
   // Start: a kick in one mode, or the static equilibrium under a tip load.
@@ -75,22 +68,17 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   if (o.tip_load > 0) {
     const corotational::StaticLoad load = [&](const Eigen::VectorXd&, Eigen::VectorXd& f) {
       f.setZero(mesh.n_dofs());
-      f(5 * le + 2) = f(5 * te + 2) = 0.5 * o.tip_load;
+      f(5 * tip.le + 2) = f(5 * tip.te + 2) = 0.5 * o.tip_load;
     };
     std::vector<double> factors;
     for (int k = 1; k <= 10; ++k) factors.push_back(0.1 * k);
     s.q = corotational::static_path(model, load, factors).back().q;
-    log.note("static start under a tip load of " + std::to_string(o.tip_load) + " N: tip w " + std::to_string(s.q(5 * le + 2)) +
-             " m (LE), " + std::to_string(s.q(5 * te + 2)) + " m (TE)");
+    log.note("static start under a tip load of " + std::to_string(o.tip_load) + " N: tip w " + std::to_string(s.q(5 * tip.le + 2)) +
+             " m (LE), " + std::to_string(s.q(5 * tip.te + 2)) + " m (TE)");
   } else {
     const std::size_t k = structure::find_mode(modes, o.kick_mode, "--kick-mode", o.modes);
-    const Eigen::VectorXd phi = modes.shape(k);
-    double wmax = 0;
-    for (Index i = 0; i < mesh.n_nodes(); ++i) wmax = std::max(wmax, std::abs(phi(5 * i + 2)));
-    DEL_REQUIRE(wmax > 0, "mode " << modes.labels[k] << " of " << o.modes << " has no transverse motion to kick");
-    s.v = (o.kick_velocity / wmax) * phi;
-    log.note("kick in mode " + std::to_string(k + 1) + " (" + modes.labels[k] + ", " + std::to_string(modes.frequency_hz[k]) +
-             " Hz), peak w_dot " + std::to_string(o.kick_velocity) + " m/s");
+    s.v = mode_kick(modes, k, mesh, o.kick_velocity, o.modes);
+    log.note(kick_note(modes, k, o.kick_velocity));
   }
 
   std::filesystem::create_directories(o.run_dir);
@@ -102,7 +90,7 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   layout.dof_per_node = structure::n_dof_per_node;
   layout.root_chord = root_chord;
   layout.first_bending_hz = f1;
-  // In an optional so it is closed (HDF5 file lock released) before the plot script reads it.
+  // In an optional so it is closed (HDF5 file lock released) when the run returns.
   std::optional<io::HistoryWriter> history;
   history.emplace(path, layout, provenance, std::vector<std::pair<std::string, const io::InputFile*>>{{"wing", &wing}, {"modes", &modes_file}});
 
@@ -112,13 +100,10 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   const double e0 = e.kinetic + e.strain;
   StructureRunSummary sum;
   sum.dt = dt;
-  const double x_le = mesh.nodes(le, 0), x_te = mesh.nodes(te, 0);
   auto record = [&](long step) {
-    const Eigen::Vector3d dle = s.q.segment<3>(5 * le), dte = s.q.segment<3>(5 * te);
-    const double plunge = 0.5 * (dle(2) + dte(2));
-    const double pitch = std::atan2(dle(2) - dte(2), (x_te + dte(0)) - (x_le + dle(0)));  // nose up positive
-    const double row[] = {s.time, static_cast<double>(step), dt, dle(0), dle(1), dle(2), dte(0), dte(1), dte(2),
-                          plunge, pitch, e.kinetic, e.strain, e.external_work};
+    const TipMotion m = tip_motion(mesh, tip, s.q);
+    const double row[] = {s.time, static_cast<double>(step), dt, m.le(0), m.le(1), m.le(2), m.te(0), m.te(1), m.te(2),
+                          m.plunge, m.pitch, e.kinetic, e.strain, e.external_work};
     history->add_series(row);
     if (step % o.state_every == 0)
       history->add_state(s.time, std::span<const double>(s.q.data(), static_cast<std::size_t>(s.q.size())),
@@ -149,11 +134,6 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   sum.end_time = s.time;
   sum.seconds_per_step = step > 0 ? timer.seconds() / static_cast<double>(step) : 0;
 
-  if (o.plot && !o.plot_script.empty() && !sum.stopped) {
-    const std::string png = (std::filesystem::path(o.run_dir) / "response.png").string();
-    const std::string cmd = "/usr/bin/python3 '" + o.plot_script + "' '" + path + "' -o '" + png + "'";
-    if (std::system(cmd.c_str()) != 0) log.note("plot_response.py failed; the history is complete: " + path);
-  }
   return sum;
 }
 

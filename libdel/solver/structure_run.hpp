@@ -2,7 +2,9 @@
 // `delrun --structure-only`: the wing plate without air (issue 5). Reads wing.h5 (the plate) and
 // modes.h5 (the kick shape, first-bending frequency), starts from a velocity kick in one mode or
 // from the static equilibrium under a tip load, integrates the nonlinear corotational plate with
-// the explicit five-stage scheme, and writes history.h5 (docs/history.md) in the run folder.
+// the explicit five-stage scheme, and writes history.h5 (docs/history.md) in the run folder
+// (the program draws response.png from it).
+#include <optional>
 #include <string>
 
 #include "libdel/core/log.hpp"
@@ -15,9 +17,9 @@ struct StructureRunOptions {
   std::string kick_mode = "1";   ///< 1-based mode index or label ("1B", "1T", ...)
   double kick_velocity = 0.1;    ///< peak |w_dot| of the kicked shape (m/s)
   double tip_load = 0;           ///< > 0: start from rest at the static equilibrium under this tip load (N, +z, shared LE/TE)
-  double duration = 0;           ///< s (0: use cycles)
-  double cycles = 10;            ///< duration in first-bending periods (when duration = 0)
-  double dt = 0;                 ///< s; 0: the stable step
+  std::optional<double> duration;  ///< s (not given: `cycles`)
+  double cycles = 10;            ///< duration in first-bending periods (when no duration is given)
+  std::optional<double> dt;      ///< s (not given: the stable step)
   double safety = 0.9;           ///< fraction of the five-stage stability bound omega dt = 4
   double rotary_scaling = 6;     ///< stable-step remedy: rotary-inertia factor
   double in_plane_scaling = 1;   ///< optional: in-plane mass factor (distorts large amplitudes; README)
@@ -26,8 +28,6 @@ struct StructureRunOptions {
   /// and moves the 1B frequency at a 0.11 m tip amplitude by -0.15 % (docs/structure-method.md).
   double in_plane_selective = 2.5;
   long state_every = 20;         ///< steps between /state samples
-  bool plot = false;             ///< PNG of the tip response via pipelines/plot_response.py
-  std::string plot_script;       ///< path of plot_response.py (empty: none)
 };
 
 struct StructureRunSummary {

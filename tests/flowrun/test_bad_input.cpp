@@ -83,7 +83,7 @@ BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
       {[](FlowRunOptions& o) { o.mesh = o.mesh.substr(0, o.mesh.size() - 7) + "not_a_mesh.h5"; }, "del.mesh"},
       {[](FlowRunOptions& o) { o.mesh = o.mesh.substr(0, o.mesh.size() - 7) + "tag8.h5"; }, "tag 8"},
       {[](FlowRunOptions& o) { o.mesh = o.mesh + ".missing"; }, ".missing"},
-      {[](FlowRunOptions& o) { o.ref_area = del::flowrun::not_given; }, "--ref-area"},
+      {[](FlowRunOptions& o) { o.ref_area.reset(); }, "--ref-area"},
       {[](FlowRunOptions& o) { o.restart = o.run_dir + "/history.h5"; }, "del.flow"},
   };
   for (const auto& [edit, needle] : cases) {
@@ -97,7 +97,8 @@ BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
     const std::string path = d.f("cond.toml");
     std::ofstream(path) << text;
     FlowRunOptions o = ok;
-    o.mach = o.density = del::flowrun::not_given;
+    o.mach.reset();
+    o.density.reset();
     o.conditions = path;
     expect_bad(o, needle);
   };

@@ -4,13 +4,14 @@
 #include <sstream>
 
 #include "libdel/core/error.hpp"
+#include "libdel/io/schemas.hpp"
 
 namespace del::coupled {
 namespace {
 
 void check_options(const CoupledRunOptions& o, const solver::StructureRunOptions& so) {
   auto finite = [](double v) { return std::isfinite(v); };
-  DEL_REQUIRE(finite(o.duration) && o.duration >= 0, "--duration " << o.duration << " must be >= 0 s");
+  DEL_REQUIRE(!o.duration || (finite(*o.duration) && *o.duration > 0), "--duration " << o.duration.value_or(0) << " must be > 0 s");
   DEL_REQUIRE(finite(o.cycles) && o.cycles > 0 && o.cycles <= 1e6, "--cycles " << o.cycles << " must be in (0, 1e6]");
   DEL_REQUIRE(o.max_steps >= 0, "--max-steps " << o.max_steps << " must be >= 0");
   DEL_REQUIRE(o.checkpoint_every >= 0, "--checkpoint-every " << o.checkpoint_every << " must be >= 0 steps");
@@ -21,7 +22,6 @@ void check_options(const CoupledRunOptions& o, const solver::StructureRunOptions
   DEL_REQUIRE(finite(o.snapshots_per_cycle) && o.snapshots_per_cycle >= 0 && o.snapshots_per_cycle <= 1000,
               "--snapshots-per-cycle " << o.snapshots_per_cycle << " must be in [0, 1000]");
   DEL_REQUIRE(o.state_every >= 1, "--state-every " << o.state_every << " must be >= 1");
-  DEL_REQUIRE(o.progress_every >= 1, "--progress-every " << o.progress_every << " must be >= 1");
   DEL_REQUIRE(finite(o.max_wall) && o.max_wall >= 0, "--max-wall " << o.max_wall << " must be >= 0 s");
   DEL_REQUIRE(o.spring_sweeps >= 1 && o.spring_sweeps <= 1000, "--spring-sweeps " << o.spring_sweeps << " must be in 1..1000");
   DEL_REQUIRE(finite(o.spring_tolerance) && o.spring_tolerance >= 0 && o.spring_tolerance < 1,
@@ -96,9 +96,9 @@ CoupledInputs read_coupled_inputs(const CoupledRunOptions& o, const flowrun::Flo
   ta.max_steps = 1;
   CoupledInputs in;
   in.conditions = flowrun::resolve_conditions(ta);
-  in.mesh_file = std::make_unique<io::InputFile>(o.mesh, "del.mesh", 1);
-  in.wing_file = std::make_unique<io::InputFile>(o.wing, structure::wing_schema, structure::wing_schema_version);
-  in.modes_file = std::make_unique<io::InputFile>(o.modes, structure::modes_schema, structure::modes_schema_version);
+  in.mesh_file = std::make_unique<io::InputFile>(o.mesh, io::schema::mesh);
+  in.wing_file = std::make_unique<io::InputFile>(o.wing, io::schema::wing);
+  in.modes_file = std::make_unique<io::InputFile>(o.modes, io::schema::modes);
   in.mesh_file->require_made_from("wing", *in.wing_file);
   in.modes_file->require_made_from("wing", *in.wing_file);
 
@@ -108,12 +108,8 @@ CoupledInputs read_coupled_inputs(const CoupledRunOptions& o, const flowrun::Flo
   in.plate = structure::read_plate(*in.wing_file);
   in.coupling = coupling::read_wing_coupling(*in.wing_file);
   in.root_chord = in.wing_file->root().open_group("planform").attr_double("root_chord");
-  const auto st = in.wing_file->root().open_group("structure");
-  in.tip_le = static_cast<Index>(st.attr_int("tip_le_node"));
-  in.tip_te = static_cast<Index>(st.attr_int("tip_te_node"));
+  in.tip = solver::read_tip_chord(*in.wing_file, in.plate.mesh);
   const Index np = in.plate.mesh.n_nodes();
-  DEL_REQUIRE(in.tip_le >= 0 && in.tip_le < np && in.tip_te >= 0 && in.tip_te < np && in.tip_le != in.tip_te,
-              o.wing << ": /structure tip_le_node " << in.tip_le << " / tip_te_node " << in.tip_te << " are not two plate nodes");
   check_wing_nodes(in);
 
   in.modes = structure::read_mode_table(*in.modes_file, np);
@@ -127,7 +123,7 @@ CoupledInputs read_coupled_inputs(const CoupledRunOptions& o, const flowrun::Flo
 fluid::State read_start_flow(const std::string& path, const CoupledInputs& in) {
   const Index n = static_cast<Index>(in.mesh.x.rows());
   flowrun::RestartState r = flowrun::read_restart(path, *in.mesh_file, n);
-  const io::InputFile f(path, flowrun::flow_schema, flowrun::flow_version);
+  const io::InputFile f(path, io::schema::flow);
   const auto& c = in.conditions;
   auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
   const double mach = f.root().attr_double("mach"), a = f.root().attr_double("speed_of_sound"),

@@ -13,6 +13,7 @@
 #include "libdel/solver/flow/conditions.hpp"
 #include "libdel/solver/flow/flow_file.hpp"
 #include "libdel/solver/flow/flow_mesh.hpp"
+#include "libdel/solver/wing_plate.hpp"
 #include "libdel/structure/mode_table.hpp"
 #include "libdel/structure/modes_file.hpp"
 
@@ -28,7 +29,7 @@ struct CoupledInputs {
   coupling::WingCouplingData coupling;
   structure::ModeTable modes;
   double first_bending_hz = 0, root_chord = 0;
-  Index tip_le = -1, tip_te = -1;
+  solver::TipChord tip;  ///< the tip chord's plate nodes (the tip response of history.h5)
   std::size_t kick_mode = 0;
   std::string fingerprint;  ///< the settings a resume must match
 };

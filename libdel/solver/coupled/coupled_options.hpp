@@ -3,6 +3,7 @@
 // same time step. The flow conditions and numerics are the flow run's (flow_run_options.hpp: the
 // same names, the same --conditions TOML file); the structure's are the structure-only run's
 // (kick mode and velocity, mass scaling, safety); this struct holds what only the coupled run has.
+#include <optional>
 #include <string>
 
 #include "libdel/solver/flow/flow_run_options.hpp"
@@ -25,8 +26,9 @@ struct CoupledRunOptions {
   bool rigid = false;      ///< hold the wing rigid (no structure, fixed mesh): the flow-only path
   bool resume = false;     ///< continue from the newest valid checkpoint of the run folder
 
-  // Duration: --duration (s) wins over --cycles (first-bending periods of modes.h5).
-  double duration = 0, cycles = 3;
+  // Duration: --duration (s) when given, else --cycles (first-bending periods of modes.h5).
+  std::optional<double> duration;
+  double cycles = 3;
   long max_steps = 0;  ///< > 0: stop after this many steps in total
 
   // Cadences.
@@ -36,7 +38,6 @@ struct CoupledRunOptions {
   double status_seconds = 10;       ///< wall seconds between status-file updates
   double snapshots_per_cycle = 8;   ///< flow snapshots per first-bending cycle (0: none)
   long state_every = 20;            ///< steps between samples of the structural state
-  long progress_every = 200;        ///< steps between progress lines on stderr
   double max_wall = 0;              ///< s; > 0: stop (exit 4, checkpoint) before this wall time is used
 
   // Mesh motion (libdel/motion).
@@ -49,9 +50,6 @@ struct CoupledRunOptions {
   // Steady start-up (when no --start-flow): local time steps to this drop, at most this many steps.
   double steady_drop = 1e-4;
   long steady_max_steps = 3000;
-
-  bool plot = true;                 ///< tip-response PNG at the end (pipelines/plot_response.py)
-  std::string plot_script;          ///< path of plot_response.py ("" : none)
 };
 
 }  // namespace del::coupled

@@ -12,6 +12,8 @@
 //      exit 4, a cell inversion or flow blow-up -> checkpoint of the last good state and exit 1.
 //   4. --resume continues from the newest valid checkpoint; the history it writes is the one an
 //      uninterrupted run writes, bit for bit.
+// The phases of the run are coupled_run_phases.hpp; the program draws the plots (response.png)
+// from history.h5 once this returns.
 #include "libdel/core/log.hpp"
 #include "libdel/io/product.hpp"
 #include "libdel/solver/coupled/coupled_options.hpp"
@@ -29,6 +31,7 @@ struct CoupledRunSummary {
   double air_work = 0;       ///< J: work done by the air on the wing
   Index n_nodes = 0, n_tets = 0;
   std::string checkpoint;    ///< the last one written
+  std::string steady_flow;   ///< flow.h5 of the steady start-up this run computed ("" : given or resumed)
 };
 
 /// The whole run. `flow` and `structure` carry the options the coupled run shares with the flow

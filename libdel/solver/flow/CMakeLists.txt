@@ -1,1 +1,1 @@
-del_library(flowrun DEPS del_core del_io del_fluid del_parallel CLI11::CLI11)
+del_library(flowrun DEPS del_core del_io del_fluid del_parallel)

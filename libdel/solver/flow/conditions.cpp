@@ -15,7 +15,10 @@ namespace {
 using io::Range;
 constexpr double isa_temperature = 288.15;  // K, ISA sea level: the default free-stream temperature
 
-bool given(double v) { return !std::isnan(v); }
+template <class T>
+std::optional<double> as_double(const std::optional<T>& v) {
+  return v ? std::optional<double>(static_cast<double>(*v)) : std::nullopt;
+}
 
 std::string range_text(const Range& r) {
   std::ostringstream os;
@@ -38,12 +41,12 @@ class Sources {
   explicit Sources(const std::string& file) {
     if (!file.empty()) toml_.emplace(io::TomlReader::from_file(file));
   }
-  double number(const char* option, const char* key, double cli, const Range& range, std::optional<double> fallback) {
+  double number(const char* option, const char* key, std::optional<double> cli, const Range& range, std::optional<double> fallback) {
     std::optional<double> from_file;
     if (toml_ && toml_->has(key)) from_file = toml_->number(key, range);  // checks the file's value
-    if (given(cli)) {
-      DEL_REQUIRE(in_range(cli, range), "option " << option << " = " << cli << " is outside " << range_text(range));
-      return cli;
+    if (cli) {
+      DEL_REQUIRE(in_range(*cli, range), "option " << option << " = " << *cli << " is outside " << range_text(range));
+      return *cli;
     }
     if (from_file) return *from_file;
     DEL_REQUIRE(fallback.has_value(), "option " << option << " (or key '" << key << "' of a --conditions file) is required");
@@ -129,8 +132,8 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
   DEL_REQUIRE(model, "unknown gas '" << gas << "'" << did_you_mean(gas, gas_names) << "; expected air or r134a (--gas)");
   c.gas = gas;
   c.gamma = src.number("--gamma", "gamma", o.gamma, {1.0, 5.0 / 3.0, true, false, ""}, model->gamma);
-  const bool a_given = given(o.speed_of_sound) || src.has("speed_of_sound");
-  const bool t_given = given(o.temperature) || src.has("temperature");
+  const bool a_given = o.speed_of_sound.has_value() || src.has("speed_of_sound");
+  const bool t_given = o.temperature.has_value() || src.has("temperature");
   DEL_REQUIRE(!(a_given && t_given), "give either --speed-of-sound or --temperature, not both");
   const double t = src.number("--temperature", "temperature", o.temperature, {0.0, 5000.0, true, false, "K"}, isa_temperature);
   c.speed_of_sound = src.number("--speed-of-sound", "speed_of_sound", o.speed_of_sound, {0.0, 5000.0, true, false, "m/s"},
@@ -146,11 +149,11 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
                               c.steady ? 1.5 : 0.8);
   c.numerics.k2 = src.number("--k2", "k2", o.k2, Range::closed(0.0, 2.0, ""), 0.25);
   c.numerics.k4 = src.number("--k4", "k4", o.k4, Range::closed(0.0, 0.1, ""), 1.0 / 256.0);
-  c.numerics.mass_sweeps = static_cast<int>(src.number("--mass-sweeps", "mass_sweeps", o.mass_sweeps >= 0 ? double(o.mass_sweeps) : not_given,
+  c.numerics.mass_sweeps = static_cast<int>(src.number("--mass-sweeps", "mass_sweeps", as_double(o.mass_sweeps),
                                                        Range::closed(0, 20, ""), 3.0));
 
   c.residual_drop = src.number("--residual-drop", "residual_drop", o.residual_drop, {0.0, 1.0, true, true, ""}, 1e-5);
-  c.max_steps = static_cast<long>(src.number("--max-steps", "max_steps", o.max_steps >= 0 ? double(o.max_steps) : not_given,
+  c.max_steps = static_cast<long>(src.number("--max-steps", "max_steps", as_double(o.max_steps),
                                              Range::closed(0, 1e9, "steps"), c.steady ? 5000.0 : 0.0));
   c.duration = src.number("--duration", "duration", o.duration, {0.0, 1e6, false, false, "s"}, 0.0);
   c.dt = src.number("--dt", "dt", o.dt, {0.0, 1e3, true, false, "s"}, 0.0);

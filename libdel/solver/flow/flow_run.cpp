@@ -1,41 +1,27 @@
 #include "libdel/solver/flow/flow_run.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <sstream>
 
 #include "libdel/core/error.hpp"
 #include "libdel/io/history_writer.hpp"
+#include "libdel/io/schemas.hpp"
 #include "libdel/parallel/comm.hpp"
 
 namespace del::flowrun {
-namespace {
-
 namespace fs = std::filesystem;
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-void plot_cp(const FlowRunOptions& o, const std::string& flow_file, const Log& log) {
-  if (o.plot_script.empty()) return;
-  const std::string png = (fs::path(o.run_dir) / "cp.png").string();
-  const std::string cmd = "/usr/bin/python3 " + quoted(o.plot_script) + " " + quoted(flow_file) + " -o " + quoted(png) +
-                          (log.quiet() ? " >/dev/null 2>&1" : " >&2");
-  if (std::system(cmd.c_str()) != 0) log.note("plot_cp.py failed; no cp.png (the run itself is complete)");
-}
-
-}  // namespace
 
 FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov, const Log& log) {
   // Everything is read and checked before the run folder is touched.
   const FlowConditions c = resolve_conditions(o);
   DEL_REQUIRE(!o.mesh.empty(), "no mesh.h5 given");
   DEL_REQUIRE(!o.run_dir.empty(), "no run folder given (-o)");
-  const io::InputFile mesh(o.mesh, "del.mesh", 1);
+  const io::InputFile mesh(o.mesh, io::schema::mesh);
   std::optional<io::InputFile> wing;
   if (!o.wing.empty()) {
-    wing.emplace(o.wing, "del.wing", 1);
+    wing.emplace(o.wing, io::schema::wing);
     mesh.require_made_from("wing", *wing);
   }
   const FlowMesh m = read_flow_mesh(mesh, c);
@@ -158,11 +144,10 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
   sum.coef = wing_coefficients(s, w, c, ref);
   save(w, sum.coef);
   sum.end = at;
-  plot_cp(o, flow_file, log);
   return sum;
 }
 
-int run_flow(const FlowRunOptions& options, const io::Provenance& provenance, const Log& log) {
+FlowRunSummary run_flow(const FlowRunOptions& options, const io::Provenance& provenance, const Log& log) {
   const FlowRunSummary s = run_flow_case(options, provenance, log);
   std::ostringstream os;
   os.precision(5);
@@ -171,7 +156,7 @@ int run_flow(const FlowRunOptions& options, const io::Provenance& provenance, co
      << s.end.residual / s.end.residual_first << ", CL " << s.coef.cl << ", CD " << s.coef.cd << ", CM " << s.coef.cm
      << "; " << s.flow_file;
   log.result(os.str());
-  return 0;
+  return s;
 }
 
 }  // namespace del::flowrun

@@ -2,7 +2,7 @@
 // `delrun` flow-only run for a rigid wing (issue 4): reads mesh.h5 (and optionally wing.h5),
 // resolves the conditions, marches the flow steadily (local time steps to a residual drop) or
 // time-accurately (the global stable step, for a duration or a step count), and writes the run
-// folder (docs/run-folder.md): flow.h5 + flow.xdmf, history.h5, cp.png.
+// folder (docs/run-folder.md): flow.h5 + flow.xdmf, history.h5 (the program draws cp.png).
 #include <string>
 
 #include "libdel/core/log.hpp"
@@ -26,7 +26,7 @@ struct FlowRunSummary {
 /// naming node, position and step.
 FlowRunSummary run_flow_case(const FlowRunOptions& options, const io::Provenance& provenance, const Log& log);
 
-/// run_flow_case plus the one-line result on stdout; returns the exit status (0).
-int run_flow(const FlowRunOptions& options, const io::Provenance& provenance, const Log& log);
+/// run_flow_case plus the one-line result on stdout.
+FlowRunSummary run_flow(const FlowRunOptions& options, const io::Provenance& provenance, const Log& log);
 
 }  // namespace del::flowrun

@@ -1,0 +1,32 @@
+// Phase 6 of the coupled run: the end. The last checkpoint, then either the stop (exit 4, to be
+// continued with --resume) or the final flow.h5 and status "finished".
+#include "libdel/core/error.hpp"
+#include "libdel/solver/coupled/coupled_run_phases.hpp"
+#include "libdel/solver/flow/flow_run.hpp"
+
+namespace del::coupled {
+
+void CoupledRun::finish() {
+  write_checkpoint_of(sys_->state());
+  if (!stop_reason_.empty()) {
+    fail("stopped", "stopped by " + stop_reason_);
+    DEL_FAIL(stopped, "stopped by " << stop_reason_ << " at step " << sum_.steps << " (t = " << sum_.end_time
+                                    << " s); checkpoint " << sum_.checkpoint << "; continue with --resume");
+  }
+  const auto& c = in_.conditions;
+  flowrun::FlowMesh final_mesh = in_.mesh;
+  final_mesh.x = sys_->positions();
+  flowrun::RunPoint at;
+  at.time = sys_->time();
+  at.step = sys_->step_count();
+  at.residual = flow_->residual_rms();
+  at.status = "end-time";
+  write_flow_file((run_ / "flow.h5").string(), prov_, *in_.mesh_file, in_.wing_file.get(), final_mesh, sys_->flow_state(), c,
+                  in_.reference, at, flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference));
+  history_.reset();  // flushes and closes: the run folder is complete for its readers
+  sum_.output_seconds = output_seconds_;
+  sum_.status = "finished";
+  update_status("finished");
+}
+
+}  // namespace del::coupled

@@ -1,0 +1,108 @@
+// Phase 5 of the coupled run: the march. Step after step to the end time (or --max-steps), each
+// followed by its history row, snapshots, status and checkpoints at their cadences; a signal or
+// too little wall time left stops it at the end of a step (finish() then checkpoints and exits 4).
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "libdel/core/error.hpp"
+#include "libdel/solver/coupled/coupled_run_phases.hpp"
+#include "libdel/solver/stop_request.hpp"
+
+namespace del::coupled {
+
+bool CoupledRun::done() const {
+  if (o_.max_steps > 0 && sys_->step_count() >= o_.max_steps) return true;
+  return sys_->time() >= end_time_;
+}
+
+double CoupledRun::next_step_size() {
+  const auto& c = in_.conditions;
+  double dt = c.dt > 0 ? c.dt : sys_->stable_time_step(plate_dt_);
+  // The last step ends exactly on the end time; a remainder within 1e-9 dt of dt (rounding of
+  // the sum of the steps) is that last step, not a step and a sliver.
+  const bool final_step = end_time_ - sys_->time() <= dt * (1 + 1e-9);
+  if (final_step) dt = end_time_ - sys_->time();
+  return dt;
+}
+
+void CoupledRun::advance(double dt) {
+  try {
+    sys_->step(dt);
+  } catch (const Error& e) {
+    if (e.code() != Exit::compute) throw;
+    write_checkpoint_of(sys_->step_start());
+    fail("failed", e.what());
+    DEL_FAIL(compute, e.what() << "\nlast good state (t = " << sys_->step_start().time << " s, step " << sys_->step_start().step
+                               << ") saved to " << sum_.checkpoint);
+  }
+  dt_last_ = dt;
+}
+
+void CoupledRun::report_progress(Progress& progress) const {
+  char detail[160];
+  const double growth = amplitude_->growth_per_cycle();
+  char g[40] = "";
+  if (growth > 0) std::snprintf(g, sizeof g, ", growth x%.3f/cycle", growth);
+  std::snprintf(detail, sizeof detail, "%.2f of %.4g cycles, tip amplitude %.3g c%s", sys_->time() / period_, end_time_ / period_,
+                amplitude_->value() / in_.root_chord, g);
+  progress.update(sys_->time(), detail);
+}
+
+void CoupledRun::march() {
+  {
+    const auto& c = in_.conditions;
+    std::ostringstream os;
+    os << (o_.rigid ? "rigid-wing" : "coupled") << " run: " << sum_.n_nodes << " nodes, " << sum_.n_tets << " tets; Mach " << c.mach
+       << ", density " << c.density << " kg/m^3; to t = " << end_time_ << " s (" << end_time_ / period_
+       << " first-bending cycles of " << period_ << " s)" << (resume_from_ ? ", resumed from " + resume_from_->path : "");
+    log_.note(os.str());
+  }
+  const solver::StopOnSignal signals;
+  step0_ = sys_->step_count();
+  Progress progress(log_, o_.rigid ? "rigid-wing run" : "coupled run", end_time_, sys_->time());
+  const Timer march;
+  double last_status = -1e300, last_ckpt = march.seconds();
+  while (!done()) {
+    const double t_step = march.seconds();
+    advance(next_step_size());
+    const Timer t_out;
+    record();
+    if (snapshots_ && sys_->time() >= static_cast<double>(snapshots_->count()) * snapshot_interval_ - 1e-12 * period_)
+      snapshots_->write(sys_->time(), sys_->positions(), sys_->flow_state());
+    output_seconds_ += t_out.seconds();
+    last_step_wall_ = march.seconds() - t_step;
+    wall_per_step_ = wall_per_step_ == 0 ? last_step_wall_ : 0.9 * wall_per_step_ + 0.1 * last_step_wall_;
+    const long steps_done = sys_->step_count() - step0_;
+    if (march.seconds() - last_status >= o_.status_seconds) {
+      const Timer t;
+      update_status("running");
+      last_status = march.seconds();
+      output_seconds_ += t.seconds();
+    }
+    report_progress(progress);
+    // Stop on purpose at the end of this step: a signal, or too little wall time for one more step.
+    if (signals.received()) stop_reason_ = "signal " + std::to_string(signals.received());
+    if (o_.max_wall > 0 && wall_.seconds() + 2.0 * last_step_wall_ + 5.0 > o_.max_wall && !done())
+      stop_reason_ = "--max-wall " + std::to_string(o_.max_wall) + " s reached";
+    if (!stop_reason_.empty() && !done()) break;
+    stop_reason_.clear();
+    const bool by_steps = o_.checkpoint_every > 0 && steps_done % o_.checkpoint_every == 0;
+    const bool by_wall = o_.checkpoint_minutes > 0 && march.seconds() - last_ckpt >= 60.0 * o_.checkpoint_minutes;
+    if ((by_steps || by_wall) && !done()) {
+      write_checkpoint_of(sys_->state());
+      last_ckpt = march.seconds();
+    }
+  }
+  if (stop_reason_.empty()) progress.finish();
+  sum_.seconds = march.seconds();
+  sum_.steps = sys_->step_count();
+  sum_.steps_this_run = sys_->step_count() - step0_;
+  sum_.end_time = sys_->time();
+  sum_.cycles = sys_->time() / period_;
+  sum_.dt_last = dt_last_;
+  sum_.timings = sys_->timings();
+  sum_.air_work = sys_->energies().air_work;
+}
+
+}  // namespace del::coupled
