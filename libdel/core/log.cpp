@@ -66,7 +66,7 @@ void Progress::update(double done, const std::string& detail) {
     if (printed_ && std::chrono::duration<double>(now - last_).count() < interval_s_) return;
   } else {
     const double pct = total_ > 0 ? 100.0 * done / total_ : 0.0;
-    if (pct < next_mark_) return;
+    if (pct < next_mark_ || pct >= 100.0) return;  // the end is finish()'s line
     next_mark_ = (std::floor(pct / log_percent_) + 1) * log_percent_;
   }
   last_ = now;

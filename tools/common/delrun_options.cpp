@@ -56,7 +56,8 @@ void add_delrun_options(CLI::App& app, DelrunCommandLine& cl) {
   app.add_option("--selective-mass", o.in_plane_selective, "Stable-step remedy: selective in-plane mass beta (Olovsson et al. 2005; "
                  "translations keep their mass; 0 = off)")->capture_default_str()->group(s);
   app.add_option_function<long>("--state-every", [&co, &o](long v) { co.state_every = o.state_every = v; },
-                                "Steps between samples of the structural state [20]")->group(s);
+                                "Steps between samples of the structural state")
+      ->default_str(std::to_string(o.state_every))->group(s);
   app.add_flag("--plot", cl.plot, "Also write response.png with pipelines/plot_response.py")->group(s);
   add_flow_options(app, fo, /*with_time_options=*/false);
 }
