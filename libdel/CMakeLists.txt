@@ -8,7 +8,5 @@ foreach(part core io geometry mesh structure fluid coupling motion parallel solv
   add_subdirectory(${part})
 endforeach()
 foreach(lib core io geometry mesh advfront meshimport structure corotational fluid coupling motion parallel solver flowrun coupled post)
-  if(TARGET del_${lib})
-    target_link_libraries(del INTERFACE del_${lib})
-  endif()
+  target_link_libraries(del INTERFACE del_${lib})
 endforeach()

@@ -1,5 +1,5 @@
 # del_library(<part> [DEPS targets...]): the static library del_<part> from the *.cpp files of
-# the calling folder (and its subfolders listed in SUBDIRS). No sources yet: no library.
+# the calling folder (and its subfolders listed in SUBDIRS).
 function(del_library part)
   cmake_parse_arguments(L "" "" "DEPS;SUBDIRS" ${ARGN})
   set(globs ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -8,17 +8,10 @@ function(del_library part)
   endforeach()
   file(GLOB srcs CONFIGURE_DEPENDS ${globs})
   if(NOT srcs)
-    return()
+    message(FATAL_ERROR "del_library(${part}): no *.cpp in ${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
-  # A folder that has no sources yet has no target: leave it out rather than link -ldel_x.
-  set(deps)
-  foreach(d ${L_DEPS})
-    if(NOT d MATCHES "^del_" OR TARGET ${d})
-      list(APPEND deps ${d})
-    endif()
-  endforeach()
   add_library(del_${part} STATIC ${srcs})
   target_include_directories(del_${part} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-  target_link_libraries(del_${part} PUBLIC ${deps} PRIVATE del_warnings)
+  target_link_libraries(del_${part} PUBLIC ${L_DEPS} PRIVATE del_warnings)
   target_compile_definitions(del_${part} PRIVATE $<$<CONFIG:Release>:CGAL_NDEBUG>)
 endfunction()

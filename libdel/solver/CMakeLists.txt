@@ -2,6 +2,4 @@ del_library(solver DEPS del_core del_io del_fluid del_structure del_corotational
 # The flow-only run of delrun (rigid wing) is a library of its own: libdel/solver/flow/.
 add_subdirectory(flow)
 # The coupled run of delrun (wing and air in one time step, checkpoints, resume): libdel/solver/coupled/.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupled/CMakeLists.txt)
-  add_subdirectory(coupled)
-endif()
+add_subdirectory(coupled)
