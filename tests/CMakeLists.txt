@@ -6,7 +6,8 @@ target_link_libraries(del_test_main PUBLIC Boost::unit_test_framework)
 target_compile_definitions(del_test_main PUBLIC BOOST_TEST_DYN_LINK)
 
 # del_add_test(<name> LABEL <unit|cli|validation> SOURCES <files...> [LIBS <del_x...>] [TIMEOUT s])
-# LIBS names the libdel libraries the test needs (default: all of libdel). Programs a `cli` test
+# LIBS names the libdel libraries the test needs (default: all of libdel); every test links
+# del_test_support (tests/support). Programs a `cli` test
 # runs are found in DEL_BIN_DIR; name them in DEPENDS so they are built first.
 set(DEL_TEST_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's timeout (sanitizer builds)")
 
@@ -16,7 +17,7 @@ function(del_add_test name)
     set(T_LIBS del)
   endif()
   add_executable(test_${name} ${T_SOURCES})
-  target_link_libraries(test_${name} PRIVATE del_test_main ${T_LIBS} del_warnings)
+  target_link_libraries(test_${name} PRIVATE del_test_main del_test_support ${T_LIBS} del_warnings)
   if(T_DEPENDS)
     add_dependencies(test_${name} ${T_DEPENDS})
   endif()
@@ -31,9 +32,8 @@ function(del_add_test name)
   set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT})
 endfunction()
 
-file(GLOB del_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${del_test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# support first: what every test links (tests/support/CMakeLists.txt).
+foreach(dir support advfront corotational coupled coupling delrun flowrun fluid geometry import io motion parallel_mpi
+            partition post structure wing)
+  add_subdirectory(${dir})
 endforeach()

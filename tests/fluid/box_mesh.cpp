@@ -24,7 +24,7 @@ BoxMesh make_box(int nx, int ny, int nz, const Eigen::Vector3d& lo, const Eigen:
         m.x(v, 1) = lo.y() + (hi.y() - lo.y()) * j / ny;
         m.x(v, 2) = lo.z() + (hi.z() - lo.z()) * k / nz;
       }
-  m.tet = test_support::kuhn_tets(nx, ny, nz, [&m](int i, int j, int k) { return m.node(i, j, k); });
+  m.tet = del::test::kuhn_tets(nx, ny, nz, [&m](int i, int j, int k) { return m.node(i, j, k); });
   // Boundary quads split along the diagonal from their lowest to their highest corner, which is
   // the diagonal the Kuhn split puts there.
   std::vector<std::array<Index, 3>> tris;

@@ -1,5 +1,5 @@
-# MPI tests: plain mains (tests/parallel_mpi/mpi_check.hpp) run under mpiexec. CI runs as root,
-# which Open MPI refuses unless told; --oversubscribe lets 4 ranks run on 2 cores.
+# MPI tests: programs on the shared MPI main (tests/support/mpi_test.hpp) run under mpiexec. CI
+# runs as root, which Open MPI refuses unless told; --oversubscribe lets 4 ranks run on 2 cores.
 set(del_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # del_add_mpi_test(<program> LIBS <libs...> RANKS <n...> [TIMEOUT s]): one ctest per rank count,
@@ -7,7 +7,7 @@ set(del_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 function(del_add_mpi_test program)
   cmake_parse_arguments(T "" "TIMEOUT" "LIBS;RANKS" ${ARGN})
   add_executable(test_${program} test_${program}.cpp)
-  target_link_libraries(test_${program} PRIVATE ${T_LIBS} del_warnings)
+  target_link_libraries(test_${program} PRIVATE del_test_mpi_main ${T_LIBS} del_warnings)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 60)
   endif()

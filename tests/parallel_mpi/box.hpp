@@ -47,7 +47,7 @@ inline Box make_box(int nx, int ny, int nz, double lx, double ly, double lz, dou
           b.x(b.node(i, j, k), d) = h[d] * (ijk[d] + (interior ? offset : 0.0));
         }
       }
-  b.tet = test_support::kuhn_tets(nx, ny, nz, [&b](int i, int j, int k) { return b.node(i, j, k); });
+  b.tet = test::kuhn_tets(nx, ny, nz, [&b](int i, int j, int k) { return b.node(i, j, k); });
   std::vector<std::array<Index, 3>> tri;
   auto quad = [&](Index a, Index bb, Index c, Index d, int side) {
     tri.push_back({a, bb, c});

@@ -21,7 +21,7 @@
 #include "libdel/parallel/mpi_halo.hpp"
 #include "libdel/parallel/mpi_reduction.hpp"
 #include "libdel/parallel/partition.hpp"
-#include "mpi_check.hpp"
+#include "tests/support/mpi_test.hpp"
 
 using namespace del;
 using namespace del::fluid;
@@ -158,115 +158,109 @@ Run run(const Points3& x, const Tets& tets, const BoundaryFaces& faces, Index n_
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  par::MpiSession session(argc, argv);
-  int status = 1;
-  {
-    par::MpiComm comm;
-    par::MpiReduction reduce(comm);
-    test::MpiCheck check(reduce);
-    const int me = comm.rank();
+void del::test::run_mpi_test(const del::test::MpiTest& t) {
+  par::MpiComm& comm = t.comm;
+  par::MpiReduction& reduce = t.reduce;
+  test::MpiCheck& check = t.check;
+  const int me = comm.rank();
 
-    const test::Box box = test::make_box(8, 15, 5, 1.0, 2.0, 0.7, 0.15);
-    const BoundaryFaces global_faces = faces_of(box.face, box.tag);
-    for (bool moving : {false, true}) {
-      const std::string mesh_kind = moving ? "moving mesh" : "fixed mesh";
-      par::SingleRank serial_comm;
-      const Run serial =
-          run(box.x, box.tet, global_faces, static_cast<Index>(box.x.rows()), serial_comm, serial_comm, moving);
-      const double scale = serial.w.abs().maxCoeff();
-      // The bump must have moved: the serial state after 20 steps differs from the initial one.
-      check((serial.w - initial_state(box.x)).abs().maxCoeff() > 1e-3, mesh_kind + ": the flow evolves over 20 steps");
-      {
-        std::ostringstream os;
-        os << "mesh: " << box.x.rows() << " nodes, " << box.tet.rows() << " tets, " << box.face.rows()
-           << " boundary faces; " << mesh_kind << ", serial 20 steps " << serial.seconds << " s";
-        check.note(os.str());
+  const test::Box box = test::make_box(8, 15, 5, 1.0, 2.0, 0.7, 0.15);
+  const BoundaryFaces global_faces = faces_of(box.face, box.tag);
+  for (bool moving : {false, true}) {
+    const std::string mesh_kind = moving ? "moving mesh" : "fixed mesh";
+    par::SingleRank serial_comm;
+    const Run serial =
+        run(box.x, box.tet, global_faces, static_cast<Index>(box.x.rows()), serial_comm, serial_comm, moving);
+    const double scale = serial.w.abs().maxCoeff();
+    // The bump must have moved: the serial state after 20 steps differs from the initial one.
+    check((serial.w - initial_state(box.x)).abs().maxCoeff() > 1e-3, mesh_kind + ": the flow evolves over 20 steps");
+    {
+      std::ostringstream os;
+      os << "mesh: " << box.x.rows() << " nodes, " << box.tet.rows() << " tets, " << box.face.rows()
+         << " boundary faces; " << mesh_kind << ", serial 20 steps " << serial.seconds << " s";
+      check.note(os.str());
+    }
+
+    struct Setup {
+      int layers;
+      par::LocalCells cells;
+      const char* name;
+      bool global_edges = false;
+    };
+    for (const Setup& setup :
+         {Setup{1, par::LocalCells::touching_owned, "1 ghost layer, cells touching owned nodes"},
+          Setup{2, par::LocalCells::all_local, "2 ghost layers, all local cells"},
+          Setup{1, par::LocalCells::touching_owned, "1 ghost layer, edges in global order", true}}) {
+      const par::Partition p = par::partition_slabs(box.x, box.tet, comm.size(), setup.layers);
+      const par::RankPart& part = p.ranks[static_cast<std::size_t>(me)];
+      const par::LocalMesh m = par::build_local_mesh(box.x, box.tet, box.face, box.tag, part, setup.cells);
+      check(reduce.sum(static_cast<double>(m.n_owned)) == static_cast<double>(box.x.rows()),
+            "owned nodes cover the mesh");
+      const BoundaryFaces local_faces = faces_of(m.faces, m.face_tag);
+      par::MpiHalo mpi_halo(comm, part, 5);
+      TimedHalo halo(mpi_halo);
+      const Run par_run = run(m.x, m.tets, local_faces, m.n_owned, halo, reduce, moving, nullptr,
+                              setup.global_edges ? &m.local_to_global : nullptr);
+
+      double worst = 0.0;
+      Index identical = 0;
+      for (Index l = 0; l < m.n_owned; ++l) {
+        const Index g = m.local_to_global[static_cast<std::size_t>(l)];
+        bool same = true;
+        for (int c = 0; c < 5; ++c) {
+          worst = std::max(worst, std::abs(par_run.w(c, l) - serial.w(c, g)));
+          same = same && std::memcmp(&par_run.w(c, l), &serial.w(c, g), sizeof(double)) == 0;
+        }
+        identical += same ? 1 : 0;
       }
+      double dt_diff = 0.0;
+      for (int n = 0; n < steps; ++n)
+        dt_diff = std::max(
+            dt_diff, std::abs(par_run.dt[static_cast<std::size_t>(n)] - serial.dt[static_cast<std::size_t>(n)]) /
+                         serial.dt[static_cast<std::size_t>(n)]);
+      const double worst_all = reduce.max(worst), dt_all = reduce.max(dt_diff);
+      const double identical_all = reduce.sum(static_cast<double>(identical));
+      const double par_seconds = reduce.max(par_run.seconds), halo_seconds = reduce.max(halo.seconds);
+      const double rms_diff = std::abs(par_run.rms - serial.rms) / serial.rms;
+      std::ostringstream os;
+      os << mesh_kind << ", " << setup.name << ", " << comm.size() << " ranks: max |W - W_serial| over owned nodes "
+         << worst_all << " (state scale " << scale << "), max relative dt difference " << dt_all
+         << ", bit-identical owned nodes " << identical_all << " of " << box.x.rows()
+         << ", residual rms relative difference " << rms_diff << ", slowest rank 20 steps " << par_seconds
+         << " s of which " << halo_seconds << " s in " << halo.calls << " exchanges";
+      check.note(os.str());
+      // Round-off only: each owned node sums the same edge and face terms as in the serial run,
+      // in another order (local edge order differs where ghosts are renumbered after the owned
+      // nodes); 20 steps of 5 stages each grow this to ~1e-15 relative, well under 1e-13.
+      check(worst_all < 1e-13 * scale, mesh_kind + ", " + setup.name + ": owned states agree with the serial run");
+      check(dt_all < 1e-13, mesh_kind + ", " + setup.name + ": time steps agree with the serial run");
+      // The residual norm is a global sum (rank order): the same bits on every rank, and the
+      // serial norm to round-off (1e-12 relative: sums of 864 squares in another order).
+      check(reduce.min(par_run.rms) == reduce.max(par_run.rms),
+            mesh_kind + ", " + setup.name + ": residual norm identical on all ranks");
+      check(rms_diff < 1e-12, mesh_kind + ", " + setup.name + ": residual norm agrees with the serial run");
 
-      struct Setup {
-        int layers;
-        par::LocalCells cells;
-        const char* name;
-        bool global_edges = false;
-      };
-      for (const Setup& setup :
-           {Setup{1, par::LocalCells::touching_owned, "1 ghost layer, cells touching owned nodes"},
-            Setup{2, par::LocalCells::all_local, "2 ghost layers, all local cells"},
-            Setup{1, par::LocalCells::touching_owned, "1 ghost layer, edges in global order", true}}) {
-        const par::Partition p = par::partition_slabs(box.x, box.tet, comm.size(), setup.layers);
-        const par::RankPart& part = p.ranks[static_cast<std::size_t>(me)];
-        const par::LocalMesh m = par::build_local_mesh(box.x, box.tet, box.face, box.tag, part, setup.cells);
-        check(reduce.sum(static_cast<double>(m.n_owned)) == static_cast<double>(box.x.rows()),
-              "owned nodes cover the mesh");
-        const BoundaryFaces local_faces = faces_of(m.faces, m.face_tag);
-        par::MpiHalo mpi_halo(comm, part, 5);
-        TimedHalo halo(mpi_halo);
-        const Run par_run = run(m.x, m.tets, local_faces, m.n_owned, halo, reduce, moving, nullptr,
-                                setup.global_edges ? &m.local_to_global : nullptr);
-
-        double worst = 0.0;
-        Index identical = 0;
-        for (Index l = 0; l < m.n_owned; ++l) {
-          const Index g = m.local_to_global[static_cast<std::size_t>(l)];
-          bool same = true;
-          for (int c = 0; c < 5; ++c) {
-            worst = std::max(worst, std::abs(par_run.w(c, l) - serial.w(c, g)));
-            same = same && std::memcmp(&par_run.w(c, l), &serial.w(c, g), sizeof(double)) == 0;
-          }
-          identical += same ? 1 : 0;
+      // Negative control: the same local mesh with ghosts never refreshed must differ visibly.
+      // It runs with the serial time steps and no collective call, so a rank whose stale
+      // ghosts drive the state non-physical (del::Error) cannot leave the others waiting.
+      if (setup.layers == 1 && !moving) {
+        par::SingleRank no_exchange;
+        double off = 0.0;
+        try {
+          const Run stale = run(m.x, m.tets, local_faces, m.n_owned, no_exchange, no_exchange, false, &serial.dt);
+          for (Index l = 0; l < m.n_owned; ++l)
+            for (int c = 0; c < 5; ++c)
+              off = std::max(off,
+                             std::abs(stale.w(c, l) - serial.w(c, m.local_to_global[static_cast<std::size_t>(l)])));
+        } catch (const Error&) {
+          off = std::numeric_limits<double>::infinity();  // broke down: certainly not the serial answer
         }
-        double dt_diff = 0.0;
-        for (int n = 0; n < steps; ++n)
-          dt_diff = std::max(
-              dt_diff, std::abs(par_run.dt[static_cast<std::size_t>(n)] - serial.dt[static_cast<std::size_t>(n)]) /
-                           serial.dt[static_cast<std::size_t>(n)]);
-        const double worst_all = reduce.max(worst), dt_all = reduce.max(dt_diff);
-        const double identical_all = reduce.sum(static_cast<double>(identical));
-        const double par_seconds = reduce.max(par_run.seconds), halo_seconds = reduce.max(halo.seconds);
-        const double rms_diff = std::abs(par_run.rms - serial.rms) / serial.rms;
-        std::ostringstream os;
-        os << mesh_kind << ", " << setup.name << ", " << comm.size() << " ranks: max |W - W_serial| over owned nodes "
-           << worst_all << " (state scale " << scale << "), max relative dt difference " << dt_all
-           << ", bit-identical owned nodes " << identical_all << " of " << box.x.rows()
-           << ", residual rms relative difference " << rms_diff << ", slowest rank 20 steps " << par_seconds
-           << " s of which " << halo_seconds << " s in " << halo.calls << " exchanges";
-        check.note(os.str());
-        // Round-off only: each owned node sums the same edge and face terms as in the serial run,
-        // in another order (local edge order differs where ghosts are renumbered after the owned
-        // nodes); 20 steps of 5 stages each grow this to ~1e-15 relative, well under 1e-13.
-        check(worst_all < 1e-13 * scale, mesh_kind + ", " + setup.name + ": owned states agree with the serial run");
-        check(dt_all < 1e-13, mesh_kind + ", " + setup.name + ": time steps agree with the serial run");
-        // The residual norm is a global sum (rank order): the same bits on every rank, and the
-        // serial norm to round-off (1e-12 relative: sums of 864 squares in another order).
-        check(reduce.min(par_run.rms) == reduce.max(par_run.rms),
-              mesh_kind + ", " + setup.name + ": residual norm identical on all ranks");
-        check(rms_diff < 1e-12, mesh_kind + ", " + setup.name + ": residual norm agrees with the serial run");
-
-        // Negative control: the same local mesh with ghosts never refreshed must differ visibly.
-        // It runs with the serial time steps and no collective call, so a rank whose stale
-        // ghosts drive the state non-physical (del::Error) cannot leave the others waiting.
-        if (setup.layers == 1 && !moving) {
-          par::SingleRank no_exchange;
-          double off = 0.0;
-          try {
-            const Run stale = run(m.x, m.tets, local_faces, m.n_owned, no_exchange, no_exchange, false, &serial.dt);
-            for (Index l = 0; l < m.n_owned; ++l)
-              for (int c = 0; c < 5; ++c)
-                off = std::max(off,
-                               std::abs(stale.w(c, l) - serial.w(c, m.local_to_global[static_cast<std::size_t>(l)])));
-          } catch (const Error&) {
-            off = std::numeric_limits<double>::infinity();  // broke down: certainly not the serial answer
-          }
-          const double off_all = reduce.max(off);
-          std::ostringstream os2;
-          os2 << "control without exchanges: max difference " << off_all;
-          check.note(os2.str());
-          check(off_all > 1e-6 * scale, "a run without halo exchanges differs from the serial run");
-        }
+        const double off_all = reduce.max(off);
+        std::ostringstream os2;
+        os2 << "control without exchanges: max difference " << off_all;
+        check.note(os2.str());
+        check(off_all > 1e-6 * scale, "a run without halo exchanges differs from the serial run");
       }
     }
-    status = check.finish();
   }
-  return status;
 }

@@ -7,7 +7,7 @@
 
 #include "libdel/core/arrays.hpp"
 
-namespace del::test_support {
+namespace del::test {
 
 /// `node(i, j, k)` gives the index of grid point (i, j, k), 0 <= i <= nx etc.
 template <class NodeIndex>
@@ -31,4 +31,4 @@ Tets kuhn_tets(int nx, int ny, int nz, const NodeIndex& node) {
   return tet;
 }
 
-}  // namespace del::test_support
+}  // namespace del::test
