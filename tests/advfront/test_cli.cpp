@@ -2,7 +2,6 @@
 // against docs/mesh.md, the XDMF companion, determinism, and the exit codes of bad input.
 #include <boost/test/unit_test.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -11,42 +10,17 @@
 
 #include "fixtures.hpp"
 #include "libdel/io/product.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path p;
-  TempDir() : p(fs::temp_directory_path() / ("advfront-cli-" + std::to_string(::getpid()))) { fs::create_directories(p); }
-  ~TempDir() { fs::remove_all(p); }
-  [[nodiscard]] std::string file(const std::string& n) const { return (p / n).string(); }
-};
+using del::test::capture_program;
+using del::test::TempDir;
 
-struct RunResult {
-  int code;
-  std::string out;
-};
-
-RunResult run(const std::string& args, const TempDir& d) {
-  const std::string log = d.file("out.txt");
-  const std::string cmd = std::string(DEL_BIN_DIR) + "/advfront " + args + " > " + log + " 2>&1";
-  const int st = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  BOOST_TEST_MESSAGE("$ advfront " << args << "\n" << ss.str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
-}
-
-std::string slurp(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (p && fgets(buf, sizeof buf, p)) out += buf;
-  if (p) pclose(p);
-  return out;
-}
+const std::string advfront = DEL_BIN_DIR "/advfront ";
 
 void write_gmsh(const del::advfront::Surface& s, const std::string& path) {
   std::ofstream o(path);
@@ -64,11 +38,11 @@ void write_gmsh(const del::advfront::Surface& s, const std::string& path) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(surface_mode_writes_the_documented_mesh) {
-  TempDir d;
+  TempDir d("advfront-cli");
   const auto s = fixtures::sphere_in_box(0.5, 1);
   del::advfront::write_medit(s, d.file("box.mesh"));
-  const auto r = run("--surface " + d.file("box.mesh") + " -o " + d.file("mesh.h5"), d);
-  BOOST_REQUIRE_EQUAL(r.code, 0);
+  const auto r = capture_program(advfront + "--surface " + d.file("box.mesh") + " -o " + d.file("mesh.h5") + " 2>&1");
+  BOOST_REQUIRE_EQUAL(r.status, 0);
   BOOST_CHECK(r.out.find("min dihedral") != std::string::npos);  // the quality report is printed
   BOOST_CHECK(fs::exists(d.file("mesh.xdmf")));
   del::io::InputFile m(d.file("mesh.h5"), "del.mesh", 1);
@@ -96,7 +70,7 @@ BOOST_AUTO_TEST_CASE(surface_mode_writes_the_documented_mesh) {
     std::smatch mm;
     if (std::regex_search(line, mm, row) && line.find(" attrs ") == std::string::npos) documented.insert(mm[1]);
   }
-  const std::string dump = slurp("h5dump -H " + d.file("mesh.h5"));
+  const std::string dump = capture_program("h5dump -H " + d.file("mesh.h5")).out;
   std::set<std::string> in_file;
   std::vector<std::string> stack;
   std::istringstream ds(dump);
@@ -125,8 +99,8 @@ BOOST_AUTO_TEST_CASE(surface_mode_writes_the_documented_mesh) {
   // Gmsh 2.2 input of the same surface (sparse node ids) gives the same mesh: determinism and
   // reader agreement at once.
   write_gmsh(s, d.file("box.msh"));
-  const auto r2 = run("--surface " + d.file("box.msh") + " -o " + d.file("mesh2.h5"), d);
-  BOOST_REQUIRE_EQUAL(r2.code, 0);
+  const auto r2 = capture_program(advfront + "--surface " + d.file("box.msh") + " -o " + d.file("mesh2.h5") + " 2>&1");
+  BOOST_REQUIRE_EQUAL(r2.status, 0);
   del::io::InputFile m2(d.file("mesh2.h5"), "del.mesh", 1);
   BOOST_CHECK(m2.root().read<double>("nodes") == nodes);
   BOOST_CHECK(m2.root().read<std::int32_t>("tets") == root.read<std::int32_t>("tets"));
@@ -134,13 +108,13 @@ BOOST_AUTO_TEST_CASE(surface_mode_writes_the_documented_mesh) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_no_mesh) {
-  TempDir d;
+  TempDir d("advfront-cli");
   auto open = fixtures::cube(0.5);
   open.tris.conservativeResize(open.tris.rows() - 1, 3);
   open.tags.pop_back();
   del::advfront::write_medit(open, d.file("open.mesh"));
-  auto r = run("--surface " + d.file("open.mesh") + " -o " + d.file("mesh.h5"), d);
-  BOOST_CHECK_EQUAL(r.code, 3);
+  auto r = capture_program(advfront + "--surface " + d.file("open.mesh") + " -o " + d.file("mesh.h5") + " 2>&1");
+  BOOST_CHECK_EQUAL(r.status, 3);
   BOOST_CHECK(r.out.find("open") != std::string::npos && r.out.find("node") != std::string::npos);
   BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
   // A wing file of the wrong schema.
@@ -148,13 +122,13 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_no_mesh) {
     del::io::OutputFile f(d.file("notwing.h5"), "del.modes", 1, {"test", "test", ""});
     f.commit();
   }
-  r = run(d.file("notwing.h5") + " -o " + d.file("mesh.h5"), d);
-  BOOST_CHECK_EQUAL(r.code, 3);
+  r = capture_program(advfront + d.file("notwing.h5") + " -o " + d.file("mesh.h5") + " 2>&1");
+  BOOST_CHECK_EQUAL(r.status, 3);
   BOOST_CHECK(r.out.find("del.modes") != std::string::npos || r.out.find("schema") != std::string::npos);
   // Too many nodes for the stated limit.
   del::advfront::write_medit(fixtures::cube(0.1), d.file("cube.mesh"));
-  r = run("--surface " + d.file("cube.mesh") + " --max-nodes 100 -o " + d.file("mesh.h5"), d);
-  BOOST_CHECK_EQUAL(r.code, 3);
+  r = capture_program(advfront + "--surface " + d.file("cube.mesh") + " --max-nodes 100 -o " + d.file("mesh.h5") + " 2>&1");
+  BOOST_CHECK_EQUAL(r.status, 3);
   BOOST_CHECK(r.out.find("--max-nodes") != std::string::npos);
   BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
 }

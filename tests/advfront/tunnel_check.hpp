@@ -8,42 +8,28 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "libdel/io/product.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace tunnel_check {
 
-namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path p;
-  TempDir() : p(fs::temp_directory_path() / ("advfront-tunnel-" + std::to_string(::getpid()))) { fs::create_directories(p); }
-  ~TempDir() { fs::remove_all(p); }
-  [[nodiscard]] std::string file(const std::string& n) const { return (p / n).string(); }
-};
-
-inline int sh(const std::string& cmd) {
-  BOOST_TEST_MESSAGE("$ " << cmd);
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+using del::test::TempDir;
 
 /// Meshes data/wings/<model>.toml (wingmesh --resolution wing_res, then advfront --resolution
 /// mesh_res) and checks the contract, the volume, the topology, the node count (within
 /// [nn_lo, nn_hi]) and the quality goals of issue 3.
 inline void check_wing(const std::string& model, double semispan_chords, const std::string& wing_res,
                        const std::string& mesh_res, std::size_t nn_lo, std::size_t nn_hi) {
-  TempDir d;
+  TempDir d("advfront-tunnel");
   const std::string bin = DEL_BIN_DIR;
-  BOOST_REQUIRE_EQUAL(sh(bin + "/wingmesh " + std::string(DEL_SOURCE_DIR) + "/data/wings/" + model +
+  BOOST_REQUIRE_EQUAL(del::test::run_program(bin + "/wingmesh " + std::string(DEL_SOURCE_DIR) + "/data/wings/" + model +
                          ".toml --resolution " + wing_res + " -q -o " + d.file("wing.h5")), 0);
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront " + d.file("wing.h5") + " --resolution " + mesh_res + " -o " + d.file("mesh.h5") + " > " +
+  BOOST_REQUIRE_EQUAL(del::test::run_program(bin + "/advfront " + d.file("wing.h5") + " --resolution " + mesh_res + " -o " + d.file("mesh.h5") + " > " +
                          d.file("log.txt") + " 2>&1"), 0);
   del::io::InputFile wing(d.file("wing.h5"), "del.wing", 1);
   del::io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);

@@ -2,7 +2,6 @@
 // modal-ke + classify call an undamped small kick neutral, bad input exits 3, SIGTERM exits 4
 // with the history flushed.
 #include <boost/test/unit_test.hpp>
-#include <sys/wait.h>
 
 #include <chrono>
 #include <csignal>
@@ -13,6 +12,7 @@
 #include "libdel/io/h5.hpp"
 #include "tests/corotational/wing_fixture.hpp"
 #include "tests/structure/plate_cases.hpp"
+#include "tests/support/run_program.hpp"
 
 using namespace del;
 namespace fs = std::filesystem;
@@ -24,10 +24,9 @@ const corotational::testing::WingFiles& files() {
   return f;
 }
 
+// Runs a program of the build, its stderr appended to stderr.txt (last_error reads it).
 int run(const std::string& args) {
-  const std::string cmd = std::string(DEL_BIN_DIR) + "/" + args + " > /dev/null 2>> " + (files().dir / "stderr.txt").string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::run_program(std::string(DEL_BIN_DIR) + "/" + args + " 2>> " + (files().dir / "stderr.txt").string());
 }
 
 std::string last_error() {
@@ -78,20 +77,13 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3) {
 BOOST_AUTO_TEST_CASE(sigterm_stops_with_exit_4_and_a_readable_history) {
   const auto& f = files();
   const std::string out = (f.dir / "stopped").string();
-  const pid_t pid = ::fork();
-  BOOST_REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const std::string exe = std::string(DEL_BIN_DIR) + "/delrun";
-    ::execl(exe.c_str(), exe.c_str(), "-q", "--structure-only", f.wing.c_str(), f.modes.c_str(), "-o", out.c_str(),
-            "--cycles", "100000", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  test::ChildProcess delrun(std::string(DEL_BIN_DIR) + "/delrun -q --structure-only " + f.wing + " " + f.modes + " -o " + out +
+                            " --cycles 100000");
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ::kill(pid, SIGTERM);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  BOOST_TEST(WIFEXITED(status));
-  BOOST_TEST(WEXITSTATUS(status) == 4);
+  delrun.send(SIGTERM);
+  const test::ProcessStatus status = delrun.wait();
+  BOOST_TEST(status.exited());
+  BOOST_TEST(status.exit_code == 4);
   const auto h = h5::File::open_read(out + "/history.h5");
   BOOST_TEST(h.root().dims("series").at(0) > 1u);
 }

@@ -2,17 +2,16 @@
 // `wingmesh data/wings/fx35-tdt.toml`): large-amplitude 1B free vibration with and without it.
 // Validation label: ~95 s CPU (two runs of 3 periods at 4.7 and 10.8 us, plus a small one).
 #include <boost/test/unit_test.hpp>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 
 #include "libdel/io/product.hpp"
 #include "libdel/structure/corotational/dynamics.hpp"
 #include "libdel/structure/corotational/mass.hpp"
 #include "libdel/structure/modes.hpp"
 #include "libdel/structure/modes_file.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace del;
 using namespace del::corotational;
@@ -66,12 +65,10 @@ BOOST_AUTO_TEST_CASE(selective_mass_keeps_the_large_amplitude_first_bending_of_t
   // well below 0.05 % (measured -0.004 %), while the hardening itself (+3 % at a 0.105 m tip
   // amplitude) is far larger; the small-amplitude 1B matches the linear modes within 0.1 % (the
   // rotary remedy's < 0.07 % and the scheme's phase error).
-  const auto dir = std::filesystem::temp_directory_path() / ("del_selective_long_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string wing = (dir / "wing.h5").string();
-  const std::string cmd = std::string(DEL_BIN_DIR) + "/wingmesh -q " + DEL_SOURCE_DIR + "/data/wings/fx35-tdt.toml -o " +
-                          wing + " > /dev/null";
-  BOOST_REQUIRE(std::system(cmd.c_str()) == 0);
+  const test::TempDir dir("selective_long");
+  const std::string wing = dir.file("wing.h5");
+  const std::string cmd = std::string(DEL_BIN_DIR) + "/wingmesh -q " + DEL_SOURCE_DIR + "/data/wings/fx35-tdt.toml -o " + wing;
+  BOOST_REQUIRE(test::run_program(cmd) == 0);
   const io::InputFile file(wing, structure::wing_schema, structure::wing_schema_version);
   const structure::Plate plate = structure::read_plate(file);
   const auto modes = structure::plate_modes(plate.mesh, plate.material, 1);
@@ -88,5 +85,4 @@ BOOST_AUTO_TEST_CASE(selective_mass_keeps_the_large_amplitude_first_bending_of_t
   BOOST_TEST(large_rot.frequency_hz > 1.02 * small.frequency_hz);
   BOOST_TEST(std::abs(large_sel.frequency_hz / large_rot.frequency_hz - 1) < 5e-4);
   BOOST_TEST(large_sel.drift < 1e-5);
-  std::filesystem::remove_all(dir);
 }

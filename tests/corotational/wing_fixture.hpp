@@ -4,11 +4,10 @@
 #include <filesystem>
 #include <string>
 
-#include <unistd.h>
-
 #include "libdel/io/product.hpp"
 #include "libdel/structure/modes_file.hpp"
 #include "tests/structure/plate_cases.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace del::corotational::testing {
 
@@ -44,11 +43,10 @@ inline void write_modes(const std::string& wing, const std::string& modes, int c
 /// modes.h5 (n_modes), and other.h5: the same plate in a wing.h5 of another uuid (for lineage
 /// checks). Removed with the object.
 struct WingFiles {
+  test::TempDir scratch;
   std::filesystem::path dir;
   std::string wing, modes, other;
-  WingFiles(const std::string& tag, int n_chord, int n_span, int n_modes) {
-    dir = std::filesystem::temp_directory_path() / ("del_" + tag + "_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+  WingFiles(const std::string& tag, int n_chord, int n_span, int n_modes) : scratch(tag), dir(scratch.path()) {
     const auto mesh = structure::testing::wing(structure::testing::fx35, n_chord, n_span);
     const auto m = structure::testing::aluminium(0.004);
     wing = (dir / "wing.h5").string();
@@ -58,7 +56,6 @@ struct WingFiles {
     write_wing(other, mesh, m, 1.0);
     write_modes(wing, modes, n_modes);
   }
-  ~WingFiles() { std::filesystem::remove_all(dir); }
   WingFiles(const WingFiles&) = delete;
   WingFiles& operator=(const WingFiles&) = delete;
 };

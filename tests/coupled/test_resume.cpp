@@ -2,9 +2,6 @@
 // killed with SIGKILL after a checkpoint, and a resume past a damaged newest checkpoint all end
 // with the history of the uninterrupted run, bit for bit (series and structural states).
 #include <boost/test/unit_test.hpp>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -19,22 +16,10 @@ namespace {
 
 const std::string run_args = "--max-steps 600 --checkpoint-every 100 --snapshots-per-cycle 40 ";
 
-// Starts delrun in the background (its own process, not through a shell, so signals reach it).
-pid_t spawn(const std::string& run_dir) {
+// Starts delrun in the background (its own process, so signals reach it).
+del::test::ChildProcess spawn(const std::string& run_dir) {
   const Chain& c = chain();
-  const std::string cmd = c.coupled() + run_args + "-o " + run_dir + " 2> " + run_dir + ".err";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return del::test::ChildProcess(c.coupled() + run_args + "-o " + run_dir + " 2> " + run_dir + ".err");
 }
 
 // Waits until the run folder holds a checkpoint (at most a minute).
@@ -61,7 +46,7 @@ const std::string& reference() {
     const Chain& c = chain();
     const std::string r = c.run_dir("uninterrupted");
     std::string err;
-    if (sh(c.coupled() + run_args + "-o " + r, c.dir, &err) != 0) throw std::runtime_error("reference run failed: " + err);
+    if (run_program(c.coupled() + run_args + "-o " + r, &err) != 0) throw std::runtime_error("reference run failed: " + err);
     return r;
   }();
   return ref;
@@ -72,10 +57,10 @@ const std::string& reference() {
 BOOST_AUTO_TEST_CASE(sigterm_stops_with_exit_4_and_resume_continues_exactly) {
   const Chain& c = chain();
   const std::string ref = reference(), run = c.run_dir("sigterm");
-  const pid_t pid = spawn(run);
+  del::test::ChildProcess delrun = spawn(run);
   BOOST_REQUIRE(wait_for_checkpoint(run));
-  kill(pid, SIGTERM);
-  BOOST_TEST(wait_exit(pid) == 4);
+  delrun.send(SIGTERM);
+  BOOST_TEST(delrun.wait().exit_code == 4);
   std::string status;
   {
     std::ifstream in(run + "/status.json");
@@ -83,20 +68,20 @@ BOOST_AUTO_TEST_CASE(sigterm_stops_with_exit_4_and_resume_continues_exactly) {
   }
   BOOST_TEST(status.find("\"stopped\"") != std::string::npos, status);
   std::string err;
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + run_args + "--resume -o " + run, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + run_args + "--resume -o " + run, &err) == 0, err);
   require_same_history(ref, run);
 }
 
 BOOST_AUTO_TEST_CASE(kill_9_after_a_checkpoint_and_resume_continues_exactly) {
   const Chain& c = chain();
   const std::string ref = reference(), run = c.run_dir("kill9");
-  const pid_t pid = spawn(run);
+  del::test::ChildProcess delrun = spawn(run);
   BOOST_REQUIRE(wait_for_checkpoint(run));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // some rows beyond the checkpoint
-  kill(pid, SIGKILL);
-  BOOST_TEST(wait_exit(pid) == -SIGKILL);
+  delrun.send(SIGKILL);
+  BOOST_TEST(delrun.wait().signal == SIGKILL);
   std::string err;
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + run_args + "--resume -o " + run, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + run_args + "--resume -o " + run, &err) == 0, err);
   require_same_history(ref, run);
 }
 
@@ -106,11 +91,11 @@ BOOST_AUTO_TEST_CASE(sigterm_and_resume_with_the_mesh_moved_every_stage) {
   const std::string args = run_args + "--mesh-update stage ";
   const std::string ref = c.run_dir("uninterrupted-stage"), run = c.run_dir("sigterm-stage");
   std::string err;
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + args + "-o " + ref, c.dir, &err) == 0, err);
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + "--mesh-update stage --max-steps 250 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run,
-                           c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + args + "-o " + ref, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--mesh-update stage --max-steps 250 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run,
+                           &err) == 0, err);
   // Stopped at 250 by --max-steps: the resume starts from the end-of-run checkpoint at 250.
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + args + "--resume -o " + run, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + args + "--resume -o " + run, &err) == 0, err);
   require_same_history(ref, run);
 }
 
@@ -119,7 +104,7 @@ BOOST_AUTO_TEST_CASE(damaged_newest_checkpoint_is_skipped) {
   const std::string ref = reference(), run = c.run_dir("damaged");
   std::string err;
   // A run stopped at step 300 (max-steps), with checkpoints at 100, 200, 300.
-  BOOST_REQUIRE_MESSAGE(sh(c.coupled() + "--max-steps 300 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--max-steps 300 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run, &err) == 0, err);
   const auto all = del::coupled::list_checkpoints(run + "/checkpoints");
   BOOST_REQUIRE_EQUAL(all.size(), 3u);
   {  // overwrite 64 bytes at each eighth of the newest one: the state arrays fill most of the
@@ -135,7 +120,7 @@ BOOST_AUTO_TEST_CASE(damaged_newest_checkpoint_is_skipped) {
   }
   const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + c.conditions + "--start-flow " + c.steady +
                           " --no-plot " + run_args + "--resume -o " + run;
-  BOOST_REQUIRE_MESSAGE(sh(cmd, c.dir, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(cmd, &err) == 0, err);
   BOOST_TEST(err.find("skipping damaged checkpoint") != std::string::npos, err);
   require_same_history(ref, run);
 }

@@ -2,37 +2,26 @@
 // (tunnel, tiny), delrun flow run (steady, converged) and the structure-only run; and the
 // refusals that keep a user from mixing the modes' inputs.
 #include <boost/test/unit_test.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "libdel/io/product.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
-int sh(const std::string& cmd, const fs::path& d, std::string* err = nullptr) {
-  const std::string e = (d / "stderr.txt").string();
-  const int rc = WEXITSTATUS(std::system((cmd + " > /dev/null 2> " + e).c_str()));
-  if (err) {
-    std::ifstream in(e);
-    err->assign(std::istreambuf_iterator<char>(in), {});
-  }
-  return rc;
-}
-}  // namespace
+using del::test::run_program;
 
 BOOST_AUTO_TEST_CASE(flow_and_structure_modes) {
-  const fs::path d = fs::temp_directory_path() / ("del-delrun-" + del::io::new_uuid());
-  fs::create_directories(d);
-  const std::string bin = DEL_BIN_DIR, w = (d / "wing.h5").string(), m = (d / "mesh.h5").string(),
-                    modes = (d / "modes.h5").string();
-  BOOST_REQUIRE(sh(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + w, d) == 0);
-  BOOST_REQUIRE(sh(bin + "/advfront " + w + " --resolution tiny -q -o " + m, d) == 0);
-  BOOST_REQUIRE(sh(bin + "/modes " + w + " -q -o " + modes, d) == 0);
-  const std::string run = (d / "flow").string();
+  const del::test::TempDir d("delrun");
+  const std::string bin = DEL_BIN_DIR, w = d.file("wing.h5"), m = d.file("mesh.h5"), modes = d.file("modes.h5");
+  BOOST_REQUIRE(run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + w) == 0);
+  BOOST_REQUIRE(run_program(bin + "/advfront " + w + " --resolution tiny -q -o " + m) == 0);
+  BOOST_REQUIRE(run_program(bin + "/modes " + w + " -q -o " + modes) == 0);
+  const std::string run = d.file("flow");
   std::string err;
-  BOOST_REQUIRE(sh(bin + "/delrun " + m + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-5 --max-steps 3000 -q -o " + run, d, &err) == 0);
+  BOOST_REQUIRE(run_program(bin + "/delrun " + m + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-5 --max-steps 3000 -q -o " + run, &err) == 0);
   const del::io::InputFile flow(run + "/flow.h5", "del.flow", 1);
   const del::io::InputFile mesh(m, "del.mesh", 1);
   BOOST_TEST(flow.input_uuid("mesh") == mesh.uuid());
@@ -44,11 +33,10 @@ BOOST_AUTO_TEST_CASE(flow_and_structure_modes) {
   const auto cl = flow.root().attr_double("CL");
   BOOST_TEST(std::abs(cl) < 0.005, "CL " << cl);
   // Mixed-up inputs and conditions are refused before any work.
-  BOOST_TEST(sh(bin + "/delrun " + m + " " + w + " --steady --mach -1 --density 0.08 -o " + (d / "bad").string(), d, &err) == 3);
+  BOOST_TEST(run_program(bin + "/delrun " + m + " " + w + " --steady --mach -1 --density 0.08 -o " + d.file("bad"), &err) == 3);
   BOOST_TEST(err.find("mach") != std::string::npos, err);
-  BOOST_TEST(sh(bin + "/delrun --structure-only " + w + " -o " + (d / "s").string(), d, &err) == 3);
+  BOOST_TEST(run_program(bin + "/delrun --structure-only " + w + " -o " + d.file("s"), &err) == 3);
   BOOST_TEST(err.find("needs wing.h5 and modes.h5") != std::string::npos, err);
-  BOOST_TEST(sh(bin + "/delrun --structure-only " + w + " " + modes + " --duration 0.001 -q -o " + (d / "s").string(), d, &err) == 0);
-  BOOST_TEST(fs::exists(d / "s" / "history.h5"));
-  fs::remove_all(d);
+  BOOST_TEST(run_program(bin + "/delrun --structure-only " + w + " " + modes + " --duration 0.001 -q -o " + d.file("s"), &err) == 0);
+  BOOST_TEST(fs::exists(d.path() / "s" / "history.h5"));
 }

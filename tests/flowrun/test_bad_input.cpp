@@ -44,26 +44,26 @@ void expect_bad(const FlowRunOptions& o, const std::string& needle) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
-  Scratch d("bad_input");
+  TempDir d("bad_input");
   ChannelSpec spec;
   spec.nx = 6;
   spec.nz = 2;
   spec.bump_thickness = 0.02;
   const auto mesh = make_channel(spec);
-  write_mesh_file(d.f("mesh.h5"), mesh);
-  write_mesh_file(d.f("not_a_mesh.h5"), mesh, "del.wing");
+  write_mesh_file(d.file("mesh.h5"), mesh);
+  write_mesh_file(d.file("not_a_mesh.h5"), mesh, "del.wing");
   auto m8 = mesh;
   m8.tag[0] = 8;  // a tag nobody gave a kind to
-  write_mesh_file(d.f("tag8.h5"), m8);
+  write_mesh_file(d.file("tag8.h5"), m8);
 
   const Log log("test", true);
-  const std::string run = d.f("run");
-  (void)run_flow_case(base_options(d.f("mesh.h5"), run), test_provenance(), log);
+  const std::string run = d.file("run");
+  (void)run_flow_case(base_options(d.file("mesh.h5"), run), test_provenance(), log);
   const auto before = folder_bytes(run);
   BOOST_TEST(before.count("flow.h5") == 1);
   BOOST_TEST(before.count("history.h5") == 1);
 
-  const FlowRunOptions ok = base_options(d.f("mesh.h5"), run);
+  const FlowRunOptions ok = base_options(d.file("mesh.h5"), run);
   using Edit = std::function<void(FlowRunOptions&)>;
   const std::vector<std::pair<Edit, std::string>> cases = {
       {[](FlowRunOptions& o) { o.mach = 0.0; }, "--mach"},
@@ -94,7 +94,7 @@ BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
 
   // A conditions file: out-of-range value, unknown key (with suggestion), unknown kind in [bc].
   auto file_case = [&](const std::string& text, const std::string& needle) {
-    const std::string path = d.f("cond.toml");
+    const std::string path = d.file("cond.toml");
     std::ofstream(path) << text;
     FlowRunOptions o = ok;
     o.mach = o.density = del::flowrun::not_given;
@@ -111,8 +111,8 @@ BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
 }
 
 BOOST_AUTO_TEST_CASE(a_conditions_file_is_read_and_the_command_line_overrides_it) {
-  Scratch d("conditions");
-  const std::string path = d.f("cond.toml");
+  TempDir d("conditions");
+  const std::string path = d.file("cond.toml");
   std::ofstream(path) << "mach = 0.93\ndensity = 0.08\ngas = \"r134a\"\ntemperature = 300\ncfl = 0.5\n[bc]\n7 = \"far_field\"\n";
   FlowRunOptions o;
   o.conditions = path;

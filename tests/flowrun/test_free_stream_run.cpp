@@ -25,16 +25,16 @@ double deviation_from(const fluid::State& w, const fluid::FreeStream& fs, double
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_and_flow_file_round_trips) {
-  Scratch d("free_stream");
+  TempDir d("free_stream");
   ChannelSpec spec;
   spec.nx = 12;
   spec.nz = 4;
   spec.bump_thickness = 0.0;  // flat floor, its middle third tagged as the wing (moving wall, at rest)
-  const std::string uuid = write_mesh_file(d.f("mesh.h5"), make_channel(spec));
+  const std::string uuid = write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   const Log log("test", true);
 
   for (const bool steady : {false, true}) {
-    FlowRunOptions o = base_options(d.f("mesh.h5"), d.f(steady ? "steady" : "unsteady"));
+    FlowRunOptions o = base_options(d.file("mesh.h5"), d.file(steady ? "steady" : "unsteady"));
     o.steady = steady;
     o.max_steps = 30;
     o.alpha_deg = 0.0;  // along the slip walls: an inclined stream would be turned by them
@@ -42,7 +42,7 @@ BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_and_flow_file_round_trips) {
     BOOST_TEST(s.end.step == 30);
     const FlowConditions c = resolve_conditions(o);
 
-    const io::InputFile mesh(d.f("mesh.h5"), "del.mesh", 1);
+    const io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
     const RestartState r = read_restart(s.flow_file, mesh, s.n_nodes);
     // Round-off: each step adds a few ulps of the O(1e5) energy; 30 steps stay below 1e-13.
     const double dev = deviation_from(r.w, c.free_stream(), c.gamma);
@@ -62,14 +62,14 @@ BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_and_flow_file_round_trips) {
     const auto cp = flow.root().read<double>("surface/cp");
     BOOST_TEST(!cp.empty());
     for (const double v : cp) BOOST_TEST(std::abs(v) < 1e-9);
-    BOOST_TEST(std::filesystem::exists(d.f(steady ? "steady/flow.xdmf" : "unsteady/flow.xdmf")));
+    BOOST_TEST(std::filesystem::exists(d.file(steady ? "steady/flow.xdmf" : "unsteady/flow.xdmf")));
 
     // Round trip: restarting with nothing left to do (same step limit, time-accurate) or a
     // met drop writes the state back bit for bit.
     if (!steady) {
       FlowRunOptions again = o;
       again.restart = s.flow_file;
-      again.run_dir = d.f("again");
+      again.run_dir = d.file("again");
       const FlowRunSummary s2 = run_flow_case(again, test_provenance(), log);
       BOOST_TEST(s2.steps_this_run == 0);
       const RestartState r2 = read_restart(s2.flow_file, mesh, s.n_nodes);

@@ -16,11 +16,11 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <string>
 
 #include "run_fixture.hpp"
+#include "tests/support/run_program.hpp"
 
 using namespace del;
 using namespace del::flowrun;
@@ -35,10 +35,7 @@ double datcom_lift_slope(double aspect, double le_sweep_deg, double taper, doubl
          (2.0 + std::sqrt(aspect * aspect * beta2 * (1.0 + tan_half * tan_half / beta2) + 4.0));
 }
 
-void run(const std::string& cmd) {
-  BOOST_TEST_MESSAGE("$ " << cmd);
-  BOOST_REQUIRE_MESSAGE(std::system((cmd + " >/dev/null 2>&1").c_str()) == 0, "failed: " << cmd);
-}
+void run(const std::string& cmd) { BOOST_REQUIRE_MESSAGE(::del::test::run_program(cmd) == 0, "failed: " << cmd); }
 
 /// wing.h5 and the coarse tunnel mesh.h5 of a wing file (wing surface at `wing_res`). The
 /// tunnel is `coarse` at the growth 0.55 these tests were written with: with the growth chosen
@@ -46,19 +43,19 @@ void run(const std::string& cmd) {
 /// at a drop of 6e-4 (CL steady to 4 digits) in an undamped high-frequency mode at the leading
 /// edge near y = 0.11 m, which twice the fourth-difference dissipation (k4 = 1/128) removes;
 /// docs/flow-method.md, known limits.
-void make_case(const Scratch& d, const std::string& toml, const std::string& wing_res) {
+void make_case(const TempDir& d, const std::string& toml, const std::string& wing_res) {
   const std::string bin = DEL_BIN_DIR;
   run(bin + "/wingmesh " + std::string(DEL_SOURCE_DIR) + "/data/wings/" + toml + " --resolution " + wing_res + " -o " +
-      d.f("wing.h5") + " -q");
-  run(bin + "/advfront " + d.f("wing.h5") + " --resolution coarse --growth 0.55 -o " + d.f("mesh.h5") + " -q");
+      d.file("wing.h5") + " -q");
+  run(bin + "/advfront " + d.file("wing.h5") + " --resolution coarse --growth 0.55 -o " + d.file("mesh.h5") + " -q");
 }
 
-FlowRunSummary steady(const Scratch& d, double mach, double alpha, double drop, long steps, bool free_air,
+FlowRunSummary steady(const TempDir& d, double mach, double alpha, double drop, long steps, bool free_air,
                       const std::string& name) {
   FlowRunOptions o;
-  o.mesh = d.f("mesh.h5");
-  o.wing = d.f("wing.h5");
-  o.run_dir = d.f(name);
+  o.mesh = d.file("mesh.h5");
+  o.wing = d.file("wing.h5");
+  o.run_dir = d.file(name);
   o.steady = true;
   o.mach = mach;
   o.alpha_deg = alpha;
@@ -76,7 +73,7 @@ FlowRunSummary steady(const Scratch& d, double mach, double alpha, double drop, 
 }
 
 void check_slope(const std::string& toml, const std::string& wing_res, double aspect, double sweep, double taper) {
-  Scratch d("lift_" + toml);
+  TempDir d("lift_" + toml);
   make_case(d, toml, wing_res);
   const double mach = 0.5, alpha = 2.0;
   // Drop 2e-4: CL is then steady to 3 digits (measured on the FX-35: 0.1132 at drop 2.4e-4,
@@ -110,7 +107,7 @@ BOOST_AUTO_TEST_CASE(fx35_transonic_steady_run_converges) {
   // Issue 4: Mach 0.93, rho 0.08, air (a 340.29), the tunnel as WINGS.md (slip walls). Measured
   // (docs/flow-method.md): drop 1e-8 in 1105 steps; the old flux-only walls stalled at 5e-3 on
   // the tiny mesh. Asked here: five orders within 1500 steps.
-  Scratch d("m093");
+  TempDir d("m093");
   make_case(d, "fx35-tdt.toml", "coarse");
   const auto s = steady(d, 0.93, 0.0, 1e-5, 1500, false, "run");
   BOOST_TEST(s.end.status == "converged");

@@ -22,27 +22,27 @@ std::vector<double> series(const std::string& history) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(restart_continues_bit_for_bit) {
-  Scratch d("restart");
+  TempDir d("restart");
   ChannelSpec spec;
   spec.nx = 16;
   spec.nz = 4;
   spec.bump_thickness = 0.08;  // the flow is not uniform: every step changes the state
-  write_mesh_file(d.f("mesh.h5"), make_channel(spec));
+  write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   const Log log("test", true);
-  const io::InputFile mesh(d.f("mesh.h5"), "del.mesh", 1);
+  const io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
 
-  FlowRunOptions full = base_options(d.f("mesh.h5"), d.f("full"));
+  FlowRunOptions full = base_options(d.file("mesh.h5"), d.file("full"));
   full.mach = 0.7;
   full.max_steps = 24;
   const FlowRunSummary a = run_flow_case(full, test_provenance(), log);
 
   FlowRunOptions first = full;
-  first.run_dir = d.f("split");
+  first.run_dir = d.file("split");
   first.max_steps = 11;
   (void)run_flow_case(first, test_provenance(), log);
   FlowRunOptions second = full;
-  second.run_dir = d.f("split");
-  second.restart = d.f("split/flow.h5");
+  second.run_dir = d.file("split");
+  second.restart = d.file("split/flow.h5");
   const FlowRunSummary b = run_flow_case(second, test_provenance(), log);
   BOOST_TEST(b.steps_this_run == 13);
 
@@ -54,13 +54,13 @@ BOOST_AUTO_TEST_CASE(restart_continues_bit_for_bit) {
   BOOST_TEST(ra.at.step == 24);
   BOOST_TEST(rb.at.step == 24);
   // The history in the restarted folder is the uninterrupted one, row for row.
-  const auto ha = series(d.f("full/history.h5")), hb = series(d.f("split/history.h5"));
+  const auto ha = series(d.file("full/history.h5")), hb = series(d.file("split/history.h5"));
   BOOST_TEST(ha.size() == 24u * 6u);
   BOOST_TEST((ha == hb));
 }
 
 BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
-  Scratch d("blowup");
+  TempDir d("blowup");
   FlowRunOptions o = channel_run(d, 12, 4, 0.1);
   const Log log("test", true);
   o.mach = 0.8;
@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
     BOOST_TEST(msg.find("at step") != std::string::npos);
     BOOST_TEST(msg.find("node") != std::string::npos);
     BOOST_TEST(msg.find("flow.h5") != std::string::npos);
-    const io::InputFile flow(d.f("run/flow.h5"), "del.flow", 1);
+    const io::InputFile flow(d.file("run/flow.h5"), "del.flow", 1);
     BOOST_TEST(flow.root().attr_string("status") == "diverged");
     const long saved = flow.root().attr_int("step");
     BOOST_TEST(msg.find("at step " + std::to_string(saved + 1)) != std::string::npos);
@@ -91,7 +91,7 @@ BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
 }
 
 BOOST_AUTO_TEST_CASE(a_duration_ends_exactly_on_time) {
-  Scratch d("duration");
+  TempDir d("duration");
   FlowRunOptions o = channel_run(d, 8, 2, 0.05);
   const Log log("test", true);
   o.max_steps = 0;

@@ -15,16 +15,16 @@ using namespace del::flowrun;
 using namespace del::flowrun::test;
 
 BOOST_AUTO_TEST_CASE(symmetric_body_at_zero_incidence_has_zero_lift) {
-  Scratch d("symmetric");
+  TempDir d("symmetric");
   ChannelSpec spec;
   spec.nx = 24;
   spec.nz = 5;
   spec.mirror = true;          // floor bump and its mirror image on the ceiling, both tag 1 (the body)
   spec.bump_thickness = 0.06;  // 6 % of the bump length
   const auto mesh = make_channel(spec);
-  write_mesh_file(d.f("mesh.h5"), mesh);
+  write_mesh_file(d.file("mesh.h5"), mesh);
   const Log log("test", true);
-  FlowRunOptions o = base_options(d.f("mesh.h5"), d.f("run"));
+  FlowRunOptions o = base_options(d.file("mesh.h5"), d.file("run"));
   o.steady = true;
   o.mach = 0.6;
   o.max_steps = 300;
@@ -65,7 +65,7 @@ BOOST_AUTO_TEST_CASE(symmetric_body_at_zero_incidence_has_zero_lift) {
 }
 
 BOOST_AUTO_TEST_CASE(steady_run_reaches_the_requested_residual_drop) {
-  Scratch d("steady");
+  TempDir d("steady");
   FlowRunOptions o = channel_run(d, 24, 6, 0.05);
   const Log log("test", true);
   o.steady = true;
@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(steady_run_reaches_the_requested_residual_drop) {
   const io::InputFile flow(s.flow_file, "del.flow", 1);
   const auto w = flow.root().read<double>("flow/W");
   const auto x = flow.root().read<double>("mesh/nodes");
-  const io::InputFile mesh(d.f("mesh.h5"), "del.mesh", 1);
+  const io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
   const auto faces = mesh.root().read<std::int32_t>("boundary/faces");
   const auto tags = mesh.root().read<std::int32_t>("boundary/tags");
   double flux[2] = {0, 0};

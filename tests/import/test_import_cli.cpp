@@ -74,7 +74,7 @@ void expect_same_mesh_renumbered(const std::string& a_path, const std::string& b
 
 double one_step_residual(const TempDir& d, const std::string& mesh, const std::string& name) {
   const std::string run = d.file("run-" + name);
-  BOOST_REQUIRE_EQUAL(sh(bin + "/delrun " + mesh + " " + d.file("wing.h5") +
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + mesh + " " + d.file("wing.h5") +
                          " --steady --mach 0.93 --density 0.08 --max-steps 1 -q -o " + run), 0);
   const del::io::InputFile flow(run + "/flow.h5", "del.flow", 1);
   return flow.root().attr_double("residual");
@@ -93,14 +93,14 @@ BOOST_AUTO_TEST_CASE(round_trip_through_every_format) {
       {"v41a.msh", "--msh-version 4.1"}, {"v41b.msh", "--msh-version 4.1 --binary"}, {"mesh.su2", ""}};
   for (const auto& [file, opts] : variants) {
     BOOST_TEST_CONTEXT(file) {
-      BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --export " + m + " -o " + d.file(file) + " " + opts), 0);
+      BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --export " + m + " -o " + d.file(file) + " " + opts), 0);
       const std::string back = d.file(file + ".h5");
-      BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --import " + d.file(file) + " " + w + " --keep-order -o " + back), 0);
+      BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file(file) + " " + w + " --keep-order -o " + back), 0);
       expect_same_mesh_h5(m, back);
       const del::io::InputFile in(back, "del.mesh", 1), wing(w, "del.wing", 1);
       in.require_made_from("wing", wing);
       // Lineage: the checksum is the file's SHA-256 as the system's sha256sum computes it.
-      BOOST_TEST(in.root().attr_string("input.mesh.sha256") == first_word_of("sha256sum " + d.file(file)));
+      BOOST_TEST(in.root().attr_string("input.mesh.sha256") == capture_program("sha256sum " + d.file(file)).out.substr(0, 64));
       BOOST_TEST(in.root().attr_int("import.reoriented_cells") == 0);
       BOOST_TEST(in.root().attr_double("import.wing_match_distance") == 0.0);
     }
@@ -113,7 +113,7 @@ BOOST_AUTO_TEST_CASE(round_trip_through_every_format) {
   // a few ulps per node summed over ~1e3 nodes, far below any change of the mesh, which would
   // show at 1e-3).
   const std::string renum = d.file("renumbered.h5");
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --import " + d.file("mesh.su2") + " " + w + " -o " + renum), 0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("mesh.su2") + " " + w + " -o " + renum), 0);
   expect_same_mesh_renumbered(m, renum);
   const double r_renum = one_step_residual(d, renum, "renumbered");
   BOOST_TEST(std::abs(r_renum - r0) <= 1e-9 * std::abs(r0), "residual " << r_renum << " vs " << r0);
@@ -122,11 +122,11 @@ BOOST_AUTO_TEST_CASE(round_trip_through_every_format) {
 BOOST_AUTO_TEST_CASE(refusals_exit_3_and_leave_no_mesh) {
   TempDir d("refusals");
   make_fx35_tiny(d);
-  const std::string m = d.file("mesh.h5"), w = d.file("wing.h5"), out = d.file("out.h5"), err_file = d.file("err.txt");
+  const std::string m = d.file("mesh.h5"), w = d.file("wing.h5"), out = d.file("out.h5");
   std::string err;
   const auto refused = [&](const std::string& args, const std::vector<std::string>& words) {
     BOOST_TEST_CONTEXT(args) {
-      BOOST_TEST(sh(bin + "/advfront " + args + " -o " + out, &err, err_file) == 3);
+      BOOST_TEST(run_program(bin + "/advfront " + args + " -o " + out, &err) == 3);
       BOOST_TEST(!fs::exists(out));
       BOOST_TEST(!fs::exists(d.file("out.xdmf")));
       for (const auto& word : words) BOOST_TEST(err.find(word) != std::string::npos, "'" << word << "' in: " << err);
@@ -138,7 +138,7 @@ BOOST_AUTO_TEST_CASE(refusals_exit_3_and_leave_no_mesh) {
   del::meshimport::write_volume_mesh(vm, d.file("moved.su2"));
   refused("--import " + d.file("moved.su2") + " " + w, {"worst distance 0.0001", "wing-surface node 3"});
   // A truncated binary file.
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --export " + m + " --binary -o " + d.file("cut.msh")), 0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --export " + m + " --binary -o " + d.file("cut.msh")), 0);
   fs::resize_file(d.file("cut.msh"), fs::file_size(d.file("cut.msh")) / 2);
   refused("--import " + d.file("cut.msh"), {"truncated"});
   // An untagged boundary: the ceiling's triangles left out of the file.
@@ -197,23 +197,23 @@ BOOST_AUTO_TEST_CASE(refusals_exit_3_and_leave_no_mesh) {
 BOOST_AUTO_TEST_CASE(delrun_runs_other_tags_given_their_kind) {
   TempDir d("bc");
   make_fx35_tiny(d);
-  const std::string w = d.file("wing.h5"), err_file = d.file("err.txt");
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --export " + d.file("mesh.h5") + " -o " + d.file("m.su2")), 0);
+  const std::string w = d.file("wing.h5");
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --export " + d.file("mesh.h5") + " -o " + d.file("m.su2")), 0);
   // The ceiling imported as tag 9, a tag WINGS.md does not have.
   const std::string m9 = d.file("m9.h5");
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --import " + d.file("m.su2") + " " + w + " --tag ceiling=9 -o " + m9), 0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("m.su2") + " " + w + " --tag ceiling=9 -o " + m9), 0);
   const del::io::InputFile f(m9, "del.mesh", 1);
   const auto tags = f.root().read<std::int32_t>("boundary/tags");
   BOOST_TEST(std::count(tags.begin(), tags.end(), 9) > 0);
   BOOST_TEST(std::count(tags.begin(), tags.end(), 7) == 0);
   const std::string run = bin + "/delrun " + m9 + " " + w + " --steady --mach 0.93 --density 0.08 --max-steps 2 -q ";
   std::string err;
-  BOOST_TEST(sh(run + "-o " + d.file("r0"), &err, err_file) == 3);   // tag 9 has no kind
+  BOOST_TEST(run_program(run + "-o " + d.file("r0"), &err) == 3);   // tag 9 has no kind
   BOOST_TEST_MESSAGE("no kind: " << err);
-  BOOST_TEST(sh(run + "--bc 9=bogus -o " + d.file("r1"), &err, err_file) == 3);  // unknown kind
+  BOOST_TEST(run_program(run + "--bc 9=bogus -o " + d.file("r1"), &err) == 3);  // unknown kind
   BOOST_TEST(err.find("bogus") != std::string::npos, err);
-  BOOST_TEST(sh(run + "--bc 9=far_field --bc 12=slip_wall -o " + d.file("r2"), &err, err_file) == 3);  // tag not in the mesh
+  BOOST_TEST(run_program(run + "--bc 9=far_field --bc 12=slip_wall -o " + d.file("r2"), &err) == 3);  // tag not in the mesh
   BOOST_TEST_MESSAGE("unknown tag: " << err);
-  BOOST_TEST(sh(run + "--bc 9=far_field -o " + d.file("r3"), &err, err_file) == 0);
+  BOOST_TEST(run_program(run + "--bc 9=far_field -o " + d.file("r3"), &err) == 0);
   BOOST_TEST(fs::exists(d.file("r3") + "/flow.h5"));
 }

@@ -15,7 +15,7 @@ using namespace importtest;
 
 namespace {
 
-bool have_gmsh() { return sh("which gmsh > /dev/null 2>&1") == 0; }
+bool have_gmsh() { return run_program("which gmsh > /dev/null 2>&1") == 0; }
 
 /// Gmsh script: the MEDIT references (face tags) are the discrete surfaces' numbers.
 void write_geo(const std::string& path, const std::string& surface) {
@@ -38,10 +38,10 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface) {
   TempDir d("gmsh");
   make_fx35_tiny(d, "--export-surface " + d.file("tunnel.mesh"));
   write_geo(d.file("tunnel.geo"), d.file("tunnel.mesh"));
-  BOOST_REQUIRE_EQUAL(sh("gmsh -3 -v 2 " + d.file("tunnel.geo") + " -format msh41 -o " + d.file("vol.msh") + " > " +
+  BOOST_REQUIRE_EQUAL(run_program("gmsh -3 -v 2 " + d.file("tunnel.geo") + " -format msh41 -o " + d.file("vol.msh") + " > " +
                          d.file("gmsh.log") + " 2>&1"), 0);
   const std::string w = d.file("wing.h5"), imp = d.file("imported.h5");
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront --import " + d.file("vol.msh") + " " + w + " -o " + imp), 0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront --import " + d.file("vol.msh") + " " + w + " -o " + imp), 0);
   const del::io::InputFile mesh(imp, "del.mesh", 1), wing(w, "del.wing", 1);
   mesh.require_made_from("wing", wing);
   const auto wn = wing.root().read<double>("surface/nodes", {0, 3});
@@ -63,8 +63,8 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface) {
     std::ofstream g(d.file("plain.geo"));
     g << "Merge \"" << d.file("tunnel.mesh") << "\";\nSurface Loop(1) = Surface{:};\nVolume(1) = {1};\n";
   }
-  BOOST_REQUIRE_EQUAL(sh("gmsh -3 -v 0 -save_all " + d.file("plain.geo") + " -format msh22 -o " + d.file("plain.msh")), 0);
-  BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --import " + d.file("plain.msh") + " " + w + " -o " + d.file("plain.h5")), 0);
+  BOOST_REQUIRE_EQUAL(run_program("gmsh -3 -v 0 -save_all " + d.file("plain.geo") + " -format msh22 -o " + d.file("plain.msh")), 0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("plain.msh") + " " + w + " -o " + d.file("plain.h5")), 0);
   {
     const del::io::InputFile p(d.file("plain.h5"), "del.mesh", 1);
     const auto pt = p.root().read<std::int32_t>("boundary/tags");
@@ -75,9 +75,9 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface) {
   for (const auto& [fmt, bin_flag] : std::vector<std::pair<std::string, std::string>>{
            {"msh22", ""}, {"msh22", " -bin"}, {"msh41", ""}, {"msh41", " -bin"}}) {
     const std::string f = d.file(fmt + (bin_flag.empty() ? "a" : "b") + ".msh");
-    BOOST_REQUIRE_EQUAL(sh("gmsh -v 0 " + d.file("vol.msh") + " -save -format " + fmt + bin_flag + " -o " + f), 0);
+    BOOST_REQUIRE_EQUAL(run_program("gmsh -v 0 " + d.file("vol.msh") + " -save -format " + fmt + bin_flag + " -o " + f), 0);
     const std::string h = f + ".h5";
-    BOOST_REQUIRE_EQUAL(sh(bin + "/advfront -q --import " + f + " " + w + " -o " + h), 0);
+    BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + f + " " + w + " -o " + h), 0);
     const del::io::InputFile g(h, "del.mesh", 1);
     BOOST_TEST(g.root().read<double>("nodes") == mesh.root().read<double>("nodes"), f);
     BOOST_TEST(g.root().read<std::int32_t>("tets") == t0, f);
@@ -87,7 +87,7 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface) {
   // steps (measured: 183 steps on this 574-node Gmsh mesh with Gmsh 4.8.4; a run that does not
   // converge stalls above 1e-3, as the tiny advfront mesh does at 5e-3, docs/run-folder.md).
   const std::string run = d.file("run");
-  BOOST_REQUIRE_EQUAL(sh(bin + "/delrun " + imp + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-4 "
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + imp + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-4 "
                          "--max-steps 1000 -q -o " + run), 0);
   const del::io::InputFile flow(run + "/flow.h5", "del.flow", 1);
   BOOST_TEST(flow.root().attr_string("status") == "converged");

@@ -16,18 +16,14 @@
 #include "libdel/mesh/import/sha256.hpp"
 #include "libdel/mesh/import/tag_map.hpp"
 #include "tests/import/cube_fixture.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace del::meshimport;
 
 namespace {
 
-struct TempDir {
-  fs::path p;
-  TempDir() : p(fs::temp_directory_path() / ("import-unit-" + std::to_string(::getpid()))) { fs::create_directories(p); }
-  ~TempDir() { fs::remove_all(p); }
-  [[nodiscard]] std::string file(const std::string& n) const { return (p / n).string(); }
-};
+using del::test::TempDir;
 
 /// Runs `f`, expects a del::Error with exit 3 whose message contains every word of `words`.
 template <class F>
@@ -110,7 +106,7 @@ BOOST_AUTO_TEST_CASE(fixture_counts) {
 }
 
 BOOST_AUTO_TEST_CASE(every_format_variant_reads_back_the_cube) {
-  TempDir d;
+  TempDir d("import-unit");
   const auto ref = cube::make(3);
   for (const auto& [version, binary] : std::vector<std::pair<std::string, bool>>{{"2.2", false}, {"2.2", true}, {"4.1", false}, {"4.1", true}}) {
     const std::string f = d.file("cube" + version + (binary ? "b" : "a") + ".msh");
@@ -157,7 +153,7 @@ BOOST_AUTO_TEST_CASE(negative_cells_and_inward_triangles_are_reoriented_and_coun
 }
 
 BOOST_AUTO_TEST_CASE(bad_meshes_are_refused_naming_the_place) {
-  TempDir d;
+  TempDir d("import-unit");
   const auto ref = cube::make(3);
   const auto check = [](VolumeMesh m) {
     const auto tags = map_tags(m, {}).tri_tags;
@@ -275,7 +271,7 @@ WingSurfaceRef inflow_as_wing(const VolumeMesh& m, std::vector<int>& row_of_wing
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(wing_nodes_match_by_position_and_come_first) {
-  TempDir d;
+  TempDir d("import-unit");
   const auto m = cube::make(3);
   std::vector<int> row;
   const WingSurfaceRef w = inflow_as_wing(m, row);

@@ -1,13 +1,13 @@
 // The live history file: rows reach the disk at the flush cadence (so a killed run keeps them),
 // a resumed run cuts the history back to its checkpoint and continues it.
 #include <boost/test/unit_test.hpp>
-#include <filesystem>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "libdel/io/history_writer.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
-namespace fs = std::filesystem;
 using namespace del::io;
 
 namespace {
@@ -16,7 +16,8 @@ const HistoryLayout layout{{"time", "x"}, 3, 3, 1.0, 5.0};
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(a_killed_writer_keeps_what_it_flushed) {
-  const auto path = (fs::temp_directory_path() / ("del-hist-" + new_uuid() + ".h5")).string();
+  const del::test::TempDir dir("hist");
+  const auto path = dir.file("history.h5");
   const pid_t pid = fork();
   if (pid == 0) {
     HistoryWriter w(path, layout, prov, {}, 10);
@@ -25,6 +26,8 @@ BOOST_AUTO_TEST_CASE(a_killed_writer_keeps_what_it_flushed) {
   }
   int status = 0;
   waitpid(pid, &status, 0);
+  const auto ended = del::test::decode_wait_status(status);
+  BOOST_REQUIRE_MESSAGE(ended.exited() && ended.exit_code == 0, "the writing child: " << ended.describe());
   {
     InputFile in(path, "del.history", 1);
     del::h5::Dims d;
@@ -32,11 +35,11 @@ BOOST_AUTO_TEST_CASE(a_killed_writer_keeps_what_it_flushed) {
     BOOST_TEST(d[0] == 20u);  // two flushes of 10 rows; the last 5 were still buffered
     BOOST_TEST(v[2 * 19 + 1] == 38.0);
   }
-  fs::remove(path);
 }
 
 BOOST_AUTO_TEST_CASE(resume_cuts_back_to_the_checkpoint) {
-  const auto path = (fs::temp_directory_path() / ("del-hist-" + new_uuid() + ".h5")).string();
+  const del::test::TempDir dir("hist");
+  const auto path = dir.file("history.h5");
   {
     HistoryWriter w(path, layout, prov, {}, 4);
     for (int i = 0; i < 30; ++i) {
@@ -58,5 +61,4 @@ BOOST_AUTO_TEST_CASE(resume_cuts_back_to_the_checkpoint) {
   BOOST_TEST(v[2 * 12] == 99.0);
   BOOST_TEST(in.root().open_group("state").dims("velocity")[0] == 3u);
   BOOST_TEST(in.root().attr_double("first_bending_hz") == 5.0);
-  fs::remove(path);
 }

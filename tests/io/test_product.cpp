@@ -6,18 +6,14 @@
 
 #include "libdel/core/error.hpp"
 #include "libdel/io/product.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using del::io::InputFile;
 using del::io::OutputFile;
 
 namespace {
-struct TempDir {
-  fs::path p = fs::temp_directory_path() / ("del-io-" + del::io::new_uuid());
-  TempDir() { fs::create_directories(p); }
-  ~TempDir() { fs::remove_all(p); }
-  std::string file(const std::string& n) const { return (p / n).string(); }
-};
+using del::test::TempDir;
 const del::io::Provenance prov{"test", "test --x", "x = 1\n"};
 
 // Runs f, expects a del::Error with code 3 whose message contains `needle`.
@@ -34,7 +30,7 @@ void expect_bad_input(F f, const std::string& needle) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(atomic_write_leaves_nothing_until_commit) {
-  TempDir d;
+  TempDir d("io");
   const auto path = d.file("a.h5");
   {
     OutputFile out(path, "del.test", 1, prov);
@@ -42,7 +38,7 @@ BOOST_AUTO_TEST_CASE(atomic_write_leaves_nothing_until_commit) {
     BOOST_TEST(!fs::exists(path));  // only the temporary exists while writing
   }  // destroyed without commit: as after an exception
   BOOST_TEST(!fs::exists(path));
-  BOOST_TEST(fs::is_empty(d.p));  // temporary removed too
+  BOOST_TEST(fs::is_empty(d.path()));  // temporary removed too
   {
     OutputFile out(path, "del.test", 1, prov);
     out.root().write("x", std::vector<double>{1, 2, 3, 4, 5, 6}, {2, 3});
@@ -62,7 +58,7 @@ BOOST_AUTO_TEST_CASE(atomic_write_leaves_nothing_until_commit) {
 }
 
 BOOST_AUTO_TEST_CASE(schema_and_shape_errors_name_the_fault) {
-  TempDir d;
+  TempDir d("io");
   const auto path = d.file("w.h5");
   {
     OutputFile out(path, "del.wing", 2, prov);
@@ -78,7 +74,7 @@ BOOST_AUTO_TEST_CASE(schema_and_shape_errors_name_the_fault) {
 }
 
 BOOST_AUTO_TEST_CASE(truncated_and_foreign_files_are_refused) {
-  TempDir d;
+  TempDir d("io");
   const auto path = d.file("t.h5");
   {
     OutputFile out(path, "del.test", 1, prov);
@@ -96,7 +92,7 @@ BOOST_AUTO_TEST_CASE(truncated_and_foreign_files_are_refused) {
 }
 
 BOOST_AUTO_TEST_CASE(lineage_is_checked_between_files) {
-  TempDir d;
+  TempDir d("io");
   const auto a = d.file("wing.h5"), b = d.file("other-wing.h5"), c = d.file("modes.h5");
   for (const auto& p : {a, b}) {
     OutputFile out(p, "del.wing", 1, prov);
@@ -114,7 +110,7 @@ BOOST_AUTO_TEST_CASE(lineage_is_checked_between_files) {
 }
 
 BOOST_AUTO_TEST_CASE(appendable_history_survives_reopen) {
-  TempDir d;
+  TempDir d("io");
   const auto path = d.file("h.h5");
   {
     auto f = del::h5::File::create(path);

@@ -1,12 +1,13 @@
 // The partition program: writes a file that reads back identical and checks its lineage;
 // refuses a partition of another mesh or another rank count, naming the command to rerun.
 #include <boost/test/unit_test.hpp>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "libdel/core/error.hpp"
 #include "libdel/parallel/partition_file.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,23 +31,18 @@ void write_mesh(const std::string& path, double shift) {
   out.root().write("tets", t, {10, 4});
   out.commit();
 }
-int run(const std::string& cmd, std::string& err, const std::string& errfile) {
-  const int rc = std::system((cmd + " > /dev/null 2>" + errfile).c_str());
-  std::ifstream in(errfile);
-  err.assign(std::istreambuf_iterator<char>(in), {});
-  return WEXITSTATUS(rc);
-}
 }  // namespace
 
+using del::test::run_program;
+
 BOOST_AUTO_TEST_CASE(partition_program_and_lineage) {
-  const fs::path d = fs::temp_directory_path() / ("del-part-" + del::io::new_uuid());
-  fs::create_directories(d);
-  const std::string bin = DEL_BIN_DIR, mesh = (d / "mesh.h5").string(), other = (d / "other.h5").string();
+  const del::test::TempDir d("part");
+  const std::string bin = DEL_BIN_DIR, mesh = d.file("mesh.h5"), other = d.file("other.h5");
   write_mesh(mesh, 0.0);
   write_mesh(other, 0.5);
   std::string err;
-  const std::string part = (d / "part-2x1.h5").string();
-  BOOST_REQUIRE(run(bin + "/partition " + mesh + " --parts 2 --ghost-layers 1 -o " + part, err, (d / "e").string()) == 0);
+  const std::string part = d.file("part-2x1.h5");
+  BOOST_REQUIRE(run_program(bin + "/partition " + mesh + " --parts 2 --ghost-layers 1 -o " + part, &err) == 0);
   const del::io::InputFile m(mesh, "del.mesh", 1), o(other, "del.mesh", 1), pf(part, del::par::partition_schema, 1);
   const auto p = del::par::read_partition(pf, &m, 2);
   BOOST_TEST(p.n_parts == 2);
@@ -63,10 +59,9 @@ BOOST_AUTO_TEST_CASE(partition_program_and_lineage) {
   } catch (const del::Error& e) {
     BOOST_TEST(std::string(e.what()).find("has 2 parts but the run has 4 ranks") != std::string::npos, e.what());
   }
-  BOOST_TEST(run(bin + "/partition " + mesh + " --parts 2 --ghost-layers 5 -o " + part, err, (d / "e").string()) == 2);
-  BOOST_TEST(run(bin + "/partition " + part + " --parts 2 -o " + (d / "x.h5").string(), err, (d / "e").string()) == 3);
+  BOOST_TEST(run_program(bin + "/partition " + mesh + " --parts 2 --ghost-layers 5 -o " + part, &err) == 2);
+  BOOST_TEST(run_program(bin + "/partition " + part + " --parts 2 -o " + d.file("x.h5"), &err) == 3);
   BOOST_TEST(err.find("expected 'del.mesh") != std::string::npos, err);
-  BOOST_TEST(run(bin + "/partition " + mesh + " --parts 9 -o " + (d / "x.h5").string(), err, (d / "e").string()) == 3);
-  BOOST_TEST(!fs::exists(d / "x.h5"));
-  fs::remove_all(d);
+  BOOST_TEST(run_program(bin + "/partition " + mesh + " --parts 9 -o " + d.file("x.h5"), &err) == 3);
+  BOOST_TEST(!fs::exists(d.file("x.h5")));
 }

@@ -2,30 +2,25 @@
 // to the kinetic energy (M-orthogonality of the modes) to round-off, and a run kicked in mode k
 // carries its energy in mode k.
 #include <boost/test/unit_test.hpp>
-#include <cstdlib>
-#include <filesystem>
 
 #include "libdel/io/product.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
-namespace fs = std::filesystem;
-
-namespace {
-int sh(const std::string& cmd) { return WEXITSTATUS(std::system((cmd + " > /dev/null 2>&1").c_str())); }
-}  // namespace
+using del::test::run_program;
 
 BOOST_AUTO_TEST_CASE(modal_energies_of_a_structure_only_run) {
-  const fs::path d = fs::temp_directory_path() / ("del-mke-run-" + del::io::new_uuid());
-  fs::create_directories(d);
-  const std::string bin = DEL_BIN_DIR, w = (d / "wing.h5").string(), m = (d / "modes.h5").string();
-  BOOST_REQUIRE(sh(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + w) == 0);
+  const del::test::TempDir d("mke-run");
+  const std::string bin = DEL_BIN_DIR, w = d.file("wing.h5"), m = d.file("modes.h5");
+  BOOST_REQUIRE(run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + w) == 0);
   // Every free freedom of the tiny plate: 35 free nodes x 5.
-  BOOST_REQUIRE(sh(bin + "/modes " + w + " --count 175 -q -o " + m) == 0);
+  BOOST_REQUIRE(run_program(bin + "/modes " + w + " --count 175 -q -o " + m) == 0);
   // Kick in mode 2 (1T) with physical masses, so the run's mass is the modes' mass.
-  const std::string run = (d / "run").string();
-  BOOST_REQUIRE(sh(bin + "/delrun --structure-only " + w + " " + m + " --kick-mode 2 --kick-velocity 0.01 --duration 0.01 "
+  const std::string run = d.file("run");
+  BOOST_REQUIRE(run_program(bin + "/delrun --structure-only " + w + " " + m + " --kick-mode 2 --kick-velocity 0.01 --duration 0.01 "
                    "--rotary-scaling 1 --in-plane-scaling 1 --state-every 50 -q -o " + run) == 0);
-  const std::string mk = (d / "mke.h5").string();
-  BOOST_REQUIRE(sh(bin + "/modal-ke " + run + "/history.h5 " + m + " --modes 175 -q -o " + mk) == 0);
+  const std::string mk = d.file("mke.h5");
+  BOOST_REQUIRE(run_program(bin + "/modal-ke " + run + "/history.h5 " + m + " --modes 175 -q -o " + mk) == 0);
   const del::io::InputFile f(mk, "del.modal-ke", 1);
   del::h5::Dims dims;
   const auto ke = f.root().read<double>("kinetic_energy", {0, 175}, &dims);
@@ -39,5 +34,4 @@ BOOST_AUTO_TEST_CASE(modal_energies_of_a_structure_only_run) {
     // The kicked mode holds the energy: the small kick keeps nonlinear transfer below 1e-4.
     BOOST_TEST(ke[i * 175 + 1] / total[i] > 0.9999, "sample " << i << ": mode 2 share " << ke[i * 175 + 1] / total[i]);
   }
-  fs::remove_all(d);
 }

@@ -3,7 +3,6 @@
 // amplitudes and classes, and their refusals of inconsistent inputs (exit status 3).
 #include <boost/test/unit_test.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,8 @@
 
 #include "libdel/io/history_writer.hpp"
 #include "libdel/io/product.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using del::io::OutputFile;
@@ -19,32 +20,19 @@ namespace {
 const del::io::Provenance prov{"test", "test", ""};
 constexpr double pi = std::numbers::pi;
 
-struct Case {
-  fs::path dir = fs::temp_directory_path() / ("del-post-" + del::io::new_uuid());
-  Case() { fs::create_directories(dir); }
-  ~Case() { fs::remove_all(dir); }
-  std::string f(const std::string& n) const { return (dir / n).string(); }
-};
-
-int run(const std::string& cmd, std::string* err = nullptr, const std::string& errfile = "/dev/null") {
-  const int rc = std::system((cmd + " 2>" + errfile).c_str());
-  if (err) {
-    std::ifstream in(errfile);
-    err->assign(std::istreambuf_iterator<char>(in), {});
-  }
-  return WEXITSTATUS(rc);
-}
+using del::test::run_program;
+using del::test::TempDir;
 
 // Two "nodes" with 1 freedom each, diagonal mass diag(2, 1); modes phi1 = (1, 1)/sqrt(3) and
 // phi2 = (1, -2)/sqrt(6) are M-orthonormal.
-void write_case(const Case& c, const std::string& wing_of_history, int n_samples = 2000, int bad_sample = -1) {
+void write_case(const TempDir& c, const std::string& wing_of_history, int n_samples = 2000, int bad_sample = -1) {
   for (const auto& w : {std::string("wing.h5"), std::string("other-wing.h5")}) {
-    OutputFile out(c.f(w), "del.wing", 1, prov);
+    OutputFile out(c.file(w), "del.wing", 1, prov);
     out.commit();
   }
-  del::io::InputFile wing(c.f("wing.h5"), "del.wing", 1), hw(c.f(wing_of_history), "del.wing", 1);
+  del::io::InputFile wing(c.file("wing.h5"), "del.wing", 1), hw(c.file(wing_of_history), "del.wing", 1);
   {
-    OutputFile out(c.f("modes.h5"), "del.modes", 1, prov);
+    OutputFile out(c.file("modes.h5"), "del.modes", 1, prov);
     out.add_input("wing", wing);
     const double a = 1 / std::sqrt(3.0), b = 1 / std::sqrt(6.0);
     out.root().write("shapes", std::vector<double>{a, a, b, -2 * b}, {2, 2, 1});
@@ -58,7 +46,7 @@ void write_case(const Case& c, const std::string& wing_of_history, int n_samples
   }
   // Through the project's own history writer, as delrun writes it.
   del::io::HistoryLayout layout{{"time", "tip_plunge", "tip_pitch"}, 2, 1, 1.0, 2.0};
-  del::io::HistoryWriter out(c.f("history.h5"), layout, prov, {{"wing", &hw}}, 64);
+  del::io::HistoryWriter out(c.file("history.h5"), layout, prov, {{"wing", &hw}}, 64);
   const double a = 1 / std::sqrt(3.0), b = 1 / std::sqrt(6.0), w1 = 2 * pi * 2.0, w2 = 2 * pi * 7.0;
   for (int i = 0; i < n_samples; ++i) {
     const double t = i * 0.01;  // 20 s, 40 cycles of mode 1
@@ -73,11 +61,11 @@ void write_case(const Case& c, const std::string& wing_of_history, int n_samples
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
-  Case c;
+  TempDir c("post");
   write_case(c, "wing.h5");
   const std::string bin = DEL_BIN_DIR;
-  BOOST_REQUIRE(run(bin + "/modal-ke " + c.f("history.h5") + " " + c.f("modes.h5") + " -o " + c.f("mke.h5") + " -q") == 0);
-  del::io::InputFile mk(c.f("mke.h5"), "del.modal-ke", 1);
+  BOOST_REQUIRE(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5") + " -q") == 0);
+  del::io::InputFile mk(c.file("mke.h5"), "del.modal-ke", 1);
   const auto v = mk.root().read<double>("modal_velocity", {2000, 2});
   const auto un = mk.root().read<double>("uncaptured_fraction", {2000, 1});
   const double w1 = 2 * pi * 2.0, w2 = 2 * pi * 7.0;
@@ -87,8 +75,8 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
     BOOST_TEST(v[2 * i + 1] == 1e-3 * w2 * std::cos(w2 * t), boost::test_tools::tolerance(1e-9));
     BOOST_TEST(std::abs(un[i]) < 1e-9);  // two freedoms, two modes: nothing missed
   }
-  BOOST_REQUIRE(run(bin + "/classify " + c.f("history.h5") + " " + c.f("mke.h5") + " -o " + c.f("v.json") + " -q > /dev/null") == 0);
-  std::ifstream in(c.f("v.json"));
+  BOOST_REQUIRE(run_program(bin + "/classify " + c.file("history.h5") + " " + c.file("mke.h5") + " -o " + c.file("v.json") + " -q > /dev/null") == 0);
+  std::ifstream in(c.file("v.json"));
   const auto j = nlohmann::json::parse(in);
   // The first mode decays but the second keeps its amplitude: with the modal energies the run
   // is neutral, governed by 1T.
@@ -99,23 +87,23 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
   BOOST_TEST(j["frequency_hz"].get<double>() == 2.0, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(j["schema"] == "del.verdict/1");
   // From the tip response alone the same run is stable.
-  BOOST_REQUIRE(run(bin + "/classify " + c.f("history.h5") + " -o " + c.f("v2.json") + " -q > /dev/null") == 0);
-  std::ifstream in2(c.f("v2.json"));
+  BOOST_REQUIRE(run_program(bin + "/classify " + c.file("history.h5") + " -o " + c.file("v2.json") + " -q > /dev/null") == 0);
+  std::ifstream in2(c.file("v2.json"));
   BOOST_TEST(nlohmann::json::parse(in2)["class"] == "stable");
 }
 
 BOOST_AUTO_TEST_CASE(inconsistent_inputs_are_refused) {
-  Case c;
+  TempDir c("post");
   write_case(c, "other-wing.h5");
   const std::string bin = DEL_BIN_DIR;
   std::string err;
-  BOOST_TEST(run(bin + "/modal-ke " + c.f("history.h5") + " " + c.f("modes.h5") + " -o " + c.f("mke.h5"), &err, c.f("err")) == 3);
+  BOOST_TEST(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"), &err) == 3);
   BOOST_TEST(err.find("use modes of the wing the run used") != std::string::npos, err);
-  BOOST_TEST(!fs::exists(c.f("mke.h5")));
-  BOOST_TEST(run(bin + "/classify " + c.f("modes.h5") + " -o " + c.f("v.json"), &err, c.f("err")) == 3);
+  BOOST_TEST(!fs::exists(c.file("mke.h5")));
+  BOOST_TEST(run_program(bin + "/classify " + c.file("modes.h5") + " -o " + c.file("v.json"), &err) == 3);
   BOOST_TEST(err.find("expected 'del.history") != std::string::npos, err);
-  BOOST_TEST(!fs::exists(c.f("v.json")));
-  BOOST_TEST(run(bin + "/classify " + c.f("history.h5") + " --window-cyles=3 -o " + c.f("v.json"), &err, c.f("err")) == 2);
+  BOOST_TEST(!fs::exists(c.file("v.json")));
+  BOOST_TEST(run_program(bin + "/classify " + c.file("history.h5") + " --window-cyles=3 -o " + c.file("v.json"), &err) == 2);
   BOOST_TEST(err.find("did you mean '--window-cycles'") != std::string::npos, err);
 }
 
@@ -123,29 +111,29 @@ BOOST_AUTO_TEST_CASE(histories_that_cannot_be_analysed) {
   const std::string bin = DEL_BIN_DIR;
   std::string err;
   {
-    Case c;
+    TempDir c("post");
     write_case(c, "wing.h5", 2000, 1500);
-    BOOST_TEST(run(bin + "/modal-ke " + c.f("history.h5") + " " + c.f("modes.h5") + " -o " + c.f("mke.h5"), &err, c.f("err")) == 3);
+    BOOST_TEST(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"), &err) == 3);
     BOOST_TEST(err.find("sample 1500 freedom 0 is not finite") != std::string::npos, err);
   }
   {
     // A history written without the structural state (a rigid-wing flow run): nothing to project.
-    Case c;
+    TempDir c("post");
     write_case(c, "wing.h5", 100);
-    del::io::InputFile wing(c.f("wing.h5"), "del.wing", 1);
+    del::io::InputFile wing(c.file("wing.h5"), "del.wing", 1);
     {
-      del::io::HistoryWriter h(c.f("rigid.h5"), del::io::HistoryLayout{{"time", "tip_plunge", "tip_pitch"}, 0, 0, 1.0, 2.0},
+      del::io::HistoryWriter h(c.file("rigid.h5"), del::io::HistoryLayout{{"time", "tip_plunge", "tip_pitch"}, 0, 0, 1.0, 2.0},
                                prov, {{"wing", &wing}});
       h.add_series(std::vector<double>{0.0, 0.0, 0.0});
     }
-    BOOST_TEST(run(bin + "/modal-ke " + c.f("rigid.h5") + " " + c.f("modes.h5") + " -o " + c.f("mke.h5"), &err, c.f("err")) == 3);
+    BOOST_TEST(run_program(bin + "/modal-ke " + c.file("rigid.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"), &err) == 3);
     BOOST_TEST(err.find("no structural state") != std::string::npos, err);
   }
   {
-    Case c;
+    TempDir c("post");
     write_case(c, "wing.h5", 30);  // 0.3 s: less than one 0.5 s cycle
-    BOOST_TEST(run(bin + "/classify " + c.f("history.h5") + " -o " + c.f("v.json"), &err, c.f("err")) == 3);
+    BOOST_TEST(run_program(bin + "/classify " + c.file("history.h5") + " -o " + c.file("v.json"), &err) == 3);
     BOOST_TEST(err.find("shorter than one cycle") != std::string::npos, err);
-    BOOST_TEST(!fs::exists(c.f("v.json")));
+    BOOST_TEST(!fs::exists(c.file("v.json")));
   }
 }

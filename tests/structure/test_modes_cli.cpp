@@ -4,7 +4,6 @@
 // output left behind) for a wrong schema, a missing dataset and a missing attribute.
 #include <boost/test/unit_test.hpp>
 #include <Eigen/SparseCore>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -13,6 +12,8 @@
 
 #include "libdel/io/product.hpp"
 #include "plate_cases.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using del::io::InputFile;
@@ -23,25 +24,11 @@ namespace {
 const del::io::Provenance prov{"test", "test", ""};
 const std::string bin = DEL_BIN_DIR;
 
-struct Dir {
-  fs::path p = fs::temp_directory_path() / ("del-modes-" + del::io::new_uuid());
-  Dir() { fs::create_directories(p); }
-  ~Dir() { fs::remove_all(p); }
-  std::string f(const std::string& n) const { return (p / n).string(); }
-};
+using del::test::read_text;
+using del::test::run_program;
+using del::test::TempDir;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// Runs a command with stdout and stderr to files; returns the exit status.
-int run(const Dir& d, const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
-  const int rc = std::system((bin + "/modes " + args + " >" + d.f("stdout") + " 2>" + d.f("stderr")).c_str());
-  if (out) *out = slurp(d.f("stdout"));
-  if (err) *err = slurp(d.f("stderr"));
-  return WEXITSTATUS(rc);
-}
+const std::string modes_program = bin + "/modes ";
 
 // What to leave out of the test wing.h5.
 enum class Omit { nothing, tris, thickness };
@@ -65,16 +52,16 @@ void write_wing(const std::string& path, Omit omit = Omit::nothing, const std::s
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(modes_writes_a_valid_modes_file) {
-  Dir d;
-  write_wing(d.f("wing.h5"));
+  TempDir d("modes");
+  write_wing(d.file("wing.h5"));
   std::string out, err;
-  BOOST_REQUIRE(run(d, d.f("wing.h5") + " --count 6 -o " + d.f("modes.h5"), &out, &err) == 0);
+  BOOST_REQUIRE(run_program(modes_program + d.file("wing.h5") + " --count 6 -o " + d.file("modes.h5"), &err, &out) == 0);
   BOOST_TEST(out.find("frequency_Hz") != std::string::npos, out);
   BOOST_TEST(std::regex_search(out, std::regex(R"(\n\s+1\s+6\.8\d+\s.*1B)")), out);  // 1B near 6.86 Hz
   BOOST_TEST(err.find("81 nodes") != std::string::npos, err);
 
-  const InputFile wing(d.f("wing.h5"), "del.wing", 1);
-  const InputFile modes(d.f("modes.h5"), "del.modes", 1);
+  const InputFile wing(d.file("wing.h5"), "del.wing", 1);
+  const InputFile modes(d.file("modes.h5"), "del.modes", 1);
   modes.require_made_from("wing", wing);
   const auto& r = modes.root();
   BOOST_TEST(r.attr_string("dof_layout") == "u,v,w,beta_x,beta_y");
@@ -116,7 +103,7 @@ BOOST_AUTO_TEST_CASE(modes_writes_a_valid_modes_file) {
   }
 
   // Every dataset docs/modes.md lists is in the file.
-  std::istringstream doc(slurp(std::string(DEL_SOURCE_DIR) + "/docs/modes.md"));
+  std::istringstream doc(read_text(std::string(DEL_SOURCE_DIR) + "/docs/modes.md"));
   int listed = 0;
   for (std::string line; std::getline(doc, line);) {
     std::smatch m;
@@ -131,31 +118,31 @@ BOOST_AUTO_TEST_CASE(modes_writes_a_valid_modes_file) {
 }
 
 BOOST_AUTO_TEST_CASE(modes_refuses_bad_input_with_exit_3_and_leaves_nothing) {
-  Dir d;
+  TempDir d("modes");
   std::string err;
-  write_wing(d.f("mesh.h5"), Omit::nothing, "del.mesh");
-  BOOST_TEST(run(d, d.f("mesh.h5") + " -o " + d.f("m1.h5"), nullptr, &err) == 3);
+  write_wing(d.file("mesh.h5"), Omit::nothing, "del.mesh");
+  BOOST_TEST(run_program(modes_program + d.file("mesh.h5") + " -o " + d.file("m1.h5"), &err) == 3);
   BOOST_TEST(err.find("del.wing") != std::string::npos, err);
   BOOST_TEST(err.find("mesh.h5") != std::string::npos, err);
 
-  write_wing(d.f("no-tris.h5"), Omit::tris);
-  BOOST_TEST(run(d, d.f("no-tris.h5") + " -o " + d.f("m2.h5"), nullptr, &err) == 3);
+  write_wing(d.file("no-tris.h5"), Omit::tris);
+  BOOST_TEST(run_program(modes_program + d.file("no-tris.h5") + " -o " + d.file("m2.h5"), &err) == 3);
   BOOST_TEST(err.find("/structure/tris: dataset is missing") != std::string::npos, err);
 
-  write_wing(d.f("no-h.h5"), Omit::thickness);
-  BOOST_TEST(run(d, d.f("no-h.h5") + " -o " + d.f("m3.h5"), nullptr, &err) == 3);
+  write_wing(d.file("no-h.h5"), Omit::thickness);
+  BOOST_TEST(run_program(modes_program + d.file("no-h.h5") + " -o " + d.file("m3.h5"), &err) == 3);
   BOOST_TEST(err.find("'thickness' is missing") != std::string::npos, err);
 
-  BOOST_TEST(run(d, d.f("absent.h5") + " -o " + d.f("m4.h5"), nullptr, &err) == 3);
+  BOOST_TEST(run_program(modes_program + d.file("absent.h5") + " -o " + d.file("m4.h5"), &err) == 3);
   BOOST_TEST(err.find("absent.h5") != std::string::npos, err);
   // Nothing new in the folder: no output, no temporary (".m1.h5.tmp.<pid>").
   std::set<std::string> present;
-  for (const auto& e : fs::directory_iterator(d.p)) present.insert(e.path().filename().string());
-  BOOST_TEST((present == std::set<std::string>{"mesh.h5", "no-tris.h5", "no-h.h5", "stdout", "stderr"}));
+  for (const auto& e : fs::directory_iterator(d.path())) present.insert(e.path().filename().string());
+  BOOST_TEST((present == std::set<std::string>{"mesh.h5", "no-tris.h5", "no-h.h5"}));
 
-  BOOST_TEST(run(d, d.f("no-h.h5") + " --count 0 -o " + d.f("m5.h5"), nullptr, &err) == 2);
+  BOOST_TEST(run_program(modes_program + d.file("no-h.h5") + " --count 0 -o " + d.file("m5.h5"), &err) == 2);
   std::string help;
-  BOOST_TEST(run(d, "--help", &help) == 0);
+  BOOST_TEST(run_program(modes_program + "--help", nullptr, &help) == 0);
   BOOST_TEST(help.find("modes wing.h5 -o modes.h5") != std::string::npos, help);
   BOOST_TEST(help.find("Hz") != std::string::npos);
 }

@@ -6,14 +6,18 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include "libdel/io/product.hpp"
-#include "run_program.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
-using del::test::run;
+using del::test::capture_program;
+using del::test::run_program;
 using del::test::TempDir;
 
 namespace {
+const std::string bin = DEL_BIN_DIR "/";
 
 struct Row {
   std::string path;                 // dataset path, or group path for attribute rows
@@ -57,8 +61,8 @@ std::vector<Row> doc_rows(const std::string& doc) {
 std::string h5_type(const std::string& file, const std::string& dataset, const TempDir& d) {
   const std::string out = d.file("h5dump.txt");
   const std::string cmd = "h5dump -H -d " + dataset + " " + file + " > " + out + " 2>&1";
-  BOOST_REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, "h5dump failed on " << dataset);
-  const std::string text = del::test::slurp(out);
+  BOOST_REQUIRE_MESSAGE(run_program(cmd) == 0, "h5dump failed on " << dataset);
+  const std::string text = del::test::read_text(out);
   std::smatch m;
   BOOST_REQUIRE(std::regex_search(text, m, std::regex("DATATYPE\\s+(H5T_\\w+)")));
   return m[1];
@@ -69,9 +73,9 @@ std::string h5_type(const std::string& file, const std::string& dataset, const T
 BOOST_AUTO_TEST_CASE(wing_h5_matches_docs_wing_md) {
   TempDir d;
   const std::string file = d.file("wing.h5");
-  const auto r = run(d, "wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + file);
+  const auto r = capture_program(bin + "wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + file);
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
-  const auto rows = doc_rows(del::test::slurp(DEL_SOURCE_DIR "/docs/wing.md"));
+  const auto rows = doc_rows(del::test::read_text(DEL_SOURCE_DIR "/docs/wing.md"));
   BOOST_REQUIRE(rows.size() > 20u);
 
   const del::io::InputFile in(file, "del.wing", 1);
@@ -115,8 +119,8 @@ BOOST_AUTO_TEST_CASE(wing_h5_matches_docs_wing_md) {
   }
   // The other direction: nothing in the file is undocumented.
   const std::string list = d.file("h5ls.txt");
-  BOOST_REQUIRE(std::system(("h5ls -r " + file + " > " + list).c_str()) == 0);
-  std::istringstream ls(del::test::slurp(list));
+  BOOST_REQUIRE(run_program("h5ls -r " + file + " > " + list) == 0);
+  std::istringstream ls(del::test::read_text(list));
   for (std::string line; std::getline(ls, line);) {
     if (line.find(" Dataset ") == std::string::npos) continue;
     const std::string path = line.substr(0, line.find(' '));
@@ -129,9 +133,9 @@ BOOST_AUTO_TEST_CASE(xdmf_companion_points_at_real_datasets) {
   // is the DataItem's Dimensions, so ParaView can open it.
   TempDir d;
   const std::string file = d.file("wing.h5");
-  const auto r = run(d, "wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-atm.toml --resolution tiny -o " + file);
+  const auto r = capture_program(bin + "wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-atm.toml --resolution tiny -o " + file);
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
-  const std::string xdmf = del::test::slurp(d.file("wing.xdmf"));
+  const std::string xdmf = del::test::read_text(d.file("wing.xdmf"));
   BOOST_TEST(xdmf.find("<Xdmf Version=\"3.0\">") != std::string::npos);
   const del::io::InputFile in(file, "del.wing", 1);
   const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*>wing\\.h5:(/[a-z0-9_/]+)</DataItem>");
@@ -153,11 +157,11 @@ BOOST_AUTO_TEST_CASE(same_input_gives_identical_meshes) {
   // data bit for bit (only uuid, created and paths may differ). Compared by h5diff.
   TempDir d;
   for (const char* name : {"a.h5", "b.h5"}) {
-    const auto r = run(d, "wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + d.file(name));
+    const auto r = capture_program(bin + "wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + d.file(name));
     BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   }
   for (const char* g : {"/structure", "/surface", "/coupling", "/planform", "/airfoil"}) {
     const std::string cmd = "h5diff -q " + d.file("a.h5") + " " + d.file("b.h5") + " " + g + " " + g;
-    BOOST_TEST(std::system(cmd.c_str()) == 0, g << " differs between two identical runs");
+    BOOST_TEST(run_program(cmd) == 0, g << " differs between two identical runs");
   }
 }

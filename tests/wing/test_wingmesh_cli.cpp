@@ -3,18 +3,22 @@
 #include <boost/test/unit_test.hpp>
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <numbers>
 #include <regex>
 
 #include "libdel/io/product.hpp"
-#include "run_program.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
-using del::test::run;
+using del::test::capture_program;
 using del::test::TempDir;
 
 namespace {
+const std::string bin = DEL_BIN_DIR "/";
 const std::string wing_dir = DEL_SOURCE_DIR "/data/wings";
 const std::string airfoils = DEL_SOURCE_DIR "/data/airfoils";
 }  // namespace
@@ -22,7 +26,7 @@ const std::string airfoils = DEL_SOURCE_DIR "/data/airfoils";
 BOOST_AUTO_TEST_CASE(good_run_writes_the_product_quickly) {
   TempDir d;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = run(d, "wingmesh " + wing_dir + "/fx35-tdt.toml -o " + d.file("wing.h5") + " --export-surface " +
+  const auto r = capture_program(bin + "wingmesh " + wing_dir + "/fx35-tdt.toml -o " + d.file("wing.h5") + " --export-surface " +
                             d.file("surface.mesh"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   BOOST_TEST_MESSAGE("wingmesh fx35-tdt coarse: " << seconds << " s\n" << r.out);
@@ -49,7 +53,7 @@ BOOST_AUTO_TEST_CASE(good_run_writes_the_product_quickly) {
   BOOST_TEST(m.attr_double("youngs_modulus") == 71e9);
 
   // MEDIT export: header, counts matching the HDF5 surface, every triangle tagged 1.
-  const std::string mesh = del::test::slurp(d.file("surface.mesh"));
+  const std::string mesh = del::test::read_text(d.file("surface.mesh"));
   BOOST_TEST(mesh.rfind("MeshVersionFormatted 2\nDimension 3\nVertices\n", 0) == 0);
   del::h5::Dims sd, td;
   (void)in.root().open_group("surface").read<double>("nodes", {0, 3}, &sd);
@@ -61,10 +65,10 @@ BOOST_AUTO_TEST_CASE(good_run_writes_the_product_quickly) {
 
 BOOST_AUTO_TEST_CASE(root_chord_in_metres_scales_every_length) {
   TempDir d;
-  std::string text = del::test::slurp(wing_dir + "/fx35-tdt.toml");
+  std::string text = del::test::read_text(wing_dir + "/fx35-tdt.toml");
   text = std::regex_replace(text, std::regex("root_chord_m = 1.0"), "root_chord_m = 2.5");
   { std::ofstream(d.file("big.toml")) << text; }
-  const auto r = run(d, "wingmesh " + d.file("big.toml") + " --airfoils " + airfoils + " --resolution tiny -o " +
+  const auto r = capture_program(bin + "wingmesh " + d.file("big.toml") + " --airfoils " + airfoils + " --resolution tiny -o " +
                             d.file("wing.h5"));
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   const del::io::InputFile in(d.file("wing.h5"), "del.wing", 1);
@@ -101,14 +105,14 @@ BOOST_AUTO_TEST_CASE(impossible_input_is_refused_with_exit_3_naming_the_field) {
   };
   for (const auto& c : cases) {
     TempDir d;
-    std::string text = del::test::slurp(wing_dir + "/fx35-tdt.toml");
+    std::string text = del::test::read_text(wing_dir + "/fx35-tdt.toml");
     const std::string changed = std::regex_replace(text, std::regex(c.pattern), c.replacement);
     BOOST_REQUIRE_MESSAGE(changed != text, c.what << ": pattern not found in the shipped file");
     std::string input = changed;
     if (std::string(c.what) == "TE crossing the LE")  // no taper, a TE sweep that closes the chord
       input = std::regex_replace(changed, std::regex("te_sweep_deg = -11.7"), "te_sweep_deg = -40.0");
     { std::ofstream(d.file("bad.toml")) << input; }
-    const auto r = run(d, "wingmesh " + d.file("bad.toml") + " --airfoils " + airfoils + " -o " + d.file("wing.h5"));
+    const auto r = capture_program(bin + "wingmesh " + d.file("bad.toml") + " --airfoils " + airfoils + " -o " + d.file("wing.h5"));
     BOOST_TEST(r.status == 3, c.what << ": exit " << r.status << ", stderr: " << r.err);
     BOOST_TEST(r.err.find(c.needle) != std::string::npos, c.what << ": stderr: " << r.err);
     BOOST_TEST(r.err.rfind("wingmesh", 0) == 0, c.what << ": message must start with the program name");
@@ -120,15 +124,15 @@ BOOST_AUTO_TEST_CASE(impossible_input_is_refused_with_exit_3_naming_the_field) {
 
 BOOST_AUTO_TEST_CASE(missing_file_is_bad_input_and_bad_options_are_usage_errors) {
   TempDir d;
-  auto r = run(d, "wingmesh " + d.file("nowhere.toml") + " -o " + d.file("wing.h5"));
+  auto r = capture_program(bin + "wingmesh " + d.file("nowhere.toml") + " -o " + d.file("wing.h5"));
   BOOST_TEST(r.status == 3);
   BOOST_TEST(r.err.find("nowhere.toml") != std::string::npos, r.err);
-  r = run(d, "wingmesh " + wing_dir + "/fx35-tdt.toml");  // no -o
+  r = capture_program(bin + "wingmesh " + wing_dir + "/fx35-tdt.toml");  // no -o
   BOOST_TEST(r.status == 2);
-  r = run(d, "wingmesh " + wing_dir + "/fx35-tdt.toml --resolution huge -o " + d.file("wing.h5"));
+  r = capture_program(bin + "wingmesh " + wing_dir + "/fx35-tdt.toml --resolution huge -o " + d.file("wing.h5"));
   BOOST_TEST(r.status == 2);
   BOOST_TEST(!fs::exists(d.file("wing.h5")));
-  r = run(d, "wingmesh --help");
+  r = capture_program(bin + "wingmesh --help");
   BOOST_TEST(r.status == 0);
   BOOST_TEST(r.out.find("root chords") != std::string::npos);  // units in the help
   BOOST_TEST(r.out.find("wingmesh data/wings/fx35-tdt.toml -o wing.h5") != std::string::npos);
