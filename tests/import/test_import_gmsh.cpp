@@ -3,8 +3,8 @@
 // advfront --import takes the volume with its wing.h5: the wing nodes match (first, in wing.h5
 // order, coordinates exact) and a short steady rigid-wing run on the imported mesh converges.
 // Gmsh's own converter then writes the same mesh as 2.2 / 4.1, ASCII / binary, and every one
-// imports to the same mesh.h5 (files from a writer other than ours). Skipped, with a message,
-// when gmsh is not installed.
+// imports to the same mesh.h5 (files from a writer other than ours). Reported skipped (a
+// Boost.Test precondition), not passed, when gmsh is not installed.
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -15,7 +15,13 @@ using namespace importtest;
 
 namespace {
 
-bool have_gmsh() { return run_program("which gmsh > /dev/null 2>&1") == 0; }
+/// The precondition of the test: gmsh on the PATH. Without it the test is reported skipped, with
+/// this message, not passed.
+boost::test_tools::assertion_result have_gmsh(boost::unit_test::test_unit_id) {
+  boost::test_tools::assertion_result found(run_program("which gmsh > /dev/null 2>&1") == 0);
+  found.message() << "gmsh is not installed (pipelines/install-deps.sh installs it)";
+  return found;
+}
 
 /// Gmsh script: the MEDIT references (face tags) are the discrete surfaces' numbers.
 void write_geo(const std::string& path, const std::string& surface) {
@@ -29,12 +35,7 @@ void write_geo(const std::string& path, const std::string& surface) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface) {
-  if (!have_gmsh()) {
-    BOOST_TEST_MESSAGE("gmsh is not installed: the Gmsh route test is skipped (apt-get install gmsh to run it)");
-    BOOST_TEST(true);
-    return;
-  }
+BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::precondition(have_gmsh)) {
   TempDir d("gmsh");
   make_fx35_tiny(d, "--export-surface " + d.file("tunnel.mesh"));
   write_geo(d.file("tunnel.geo"), d.file("tunnel.mesh"));
