@@ -1,12 +1,8 @@
 # del_library(<part> [DEPS targets...]): the static library del_<part> from the *.cpp files of
-# the calling folder (and its subfolders listed in SUBDIRS).
+# the calling folder.
 function(del_library part)
-  cmake_parse_arguments(L "" "" "DEPS;SUBDIRS" ${ARGN})
-  set(globs ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-  foreach(s ${L_SUBDIRS})
-    list(APPEND globs ${CMAKE_CURRENT_SOURCE_DIR}/${s}/*.cpp)
-  endforeach()
-  file(GLOB srcs CONFIGURE_DEPENDS ${globs})
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(NOT srcs)
     message(FATAL_ERROR "del_library(${part}): no *.cpp in ${CMAKE_CURRENT_SOURCE_DIR}")
   endif()

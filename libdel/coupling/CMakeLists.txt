@@ -1,3 +1,2 @@
 # Coupling data of the wing (surface-node hosts, quadrature points) and the wing product itself.
-# (Loads and surface kinematics will need del_structure; add it when they arrive.)
 del_library(coupling DEPS del_core del_io del_geometry del_mesh)
