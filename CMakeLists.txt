@@ -1,4 +1,6 @@
 # del-flutter: a staged C++ toolchain for transonic wing flutter (Direct Eulerian-Lagrangian method).
+#   cmake --preset release && cmake --build --preset release && ctest --preset release
+#   cmake --install build-release --prefix P     (presets: CMakePresets.json; release, debug, sanitizers)
 cmake_minimum_required(VERSION 3.20)
 project(del_flutter VERSION 0.1.0 LANGUAGES C CXX)
 
