@@ -7,8 +7,8 @@ target_compile_definitions(del_test_main PUBLIC BOOST_TEST_DYN_LINK)
 
 # del_add_test(<name> LABEL <unit|cli|validation> SOURCES <files...> [LIBS <del_x...>] [TIMEOUT s])
 # LIBS names the libdel libraries the test needs (default: all of libdel); every test links
-# del_test_support (tests/support). Programs a `cli` test
-# runs are found in DEL_BIN_DIR; name them in DEPENDS so they are built first.
+# del_test_support (tests/support). Programs a `cli` test runs are found in DEL_BIN_DIR; name
+# them in DEPENDS so they are built first.
 set(DEL_TEST_TIMEOUT_SCALE 1 CACHE STRING "factor on every test's timeout (sanitizer builds)")
 
 function(del_add_test name)
