@@ -22,9 +22,13 @@
 #include <vector>
 
 #include "libdel/io/h5.hpp"
-#include "tests/wing/run_program.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace del::test {
+
+/// Runs a program of the build (DEL_BIN_DIR/<args>), capturing its status and both outputs.
+inline ProgramRun run_bin(const std::string& args) { return capture_program(std::string(DEL_BIN_DIR) + "/" + args); }
 
 struct PageRow {
   std::string path;                // dataset path, or group path for attribute rows
@@ -111,8 +115,8 @@ inline std::string page_form(const std::string& file_path) {
 inline std::string h5dump_type(const std::string& file, const std::string& dataset, const TempDir& d) {
   const std::string out = d.file("h5dump.txt");
   const std::string cmd = "h5dump -H -d '" + dataset + "' " + file + " > " + out + " 2>&1";
-  BOOST_REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, "h5dump failed on " << dataset);
-  const std::string text = slurp(out);
+  BOOST_REQUIRE_MESSAGE(run_program(cmd) == 0, "h5dump failed on " << dataset);
+  const std::string text = read_text(out);
   std::smatch m;
   BOOST_REQUIRE(std::regex_search(text, m, std::regex("DATATYPE\\s+(H5T_\\w+)")));
   return m[1];
@@ -177,8 +181,8 @@ inline void check_against_page(const std::string& file, const std::string& page_
   }
   // The other direction: nothing in the file is undocumented.
   const std::string list = d.file("h5ls.txt");
-  BOOST_REQUIRE(std::system(("h5ls -r " + file + " > " + list).c_str()) == 0);
-  std::istringstream ls(slurp(list));
+  BOOST_REQUIRE(run_program("h5ls -r " + file + " > " + list) == 0);
+  std::istringstream ls(read_text(list));
   for (std::string line; std::getline(ls, line);) {
     if (line.find(" Dataset ") == std::string::npos) continue;
     const std::string path = page_form(line.substr(0, line.find(' ')));

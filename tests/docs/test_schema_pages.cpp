@@ -15,12 +15,12 @@
 namespace fs = std::filesystem;
 using del::test::check_against_page;
 using del::test::page_section;
-using del::test::slurp;
+using del::test::read_text;
 using del::test::TempDir;
 
 namespace {
 
-std::string page(const std::string& name) { return slurp(DEL_SOURCE_DIR "/docs/" + name); }
+std::string page(const std::string& name) { return read_text(DEL_SOURCE_DIR "/docs/" + name); }
 
 /// The chain, made once for the whole program.
 struct Chain {
@@ -42,7 +42,7 @@ struct Chain {
     step("classify " + run + "/history.h5 " + run + "/modal-ke.h5 --period 0.0003 -q -o " + run + "/verdict.json");
   }
   void step(const std::string& cmd) const {
-    const auto r = del::test::run(d, cmd);
+    const auto r = del::test::run_bin(cmd);
     if (r.status != 0) throw std::runtime_error(cmd + ": exit " + std::to_string(r.status) + "\n" + r.err);
   }
   [[nodiscard]] std::string newest_checkpoint() const {
@@ -99,7 +99,7 @@ BOOST_AUTO_TEST_CASE(modal_ke_h5_matches_docs_modal_ke_md) {
 BOOST_AUTO_TEST_CASE(verdict_json_matches_docs_verdict_md) {
   // Rows "| `key`[, `key`...] | type | units | meaning |"; a key whose meaning starts with
   // "only when" may be absent.
-  const auto j = nlohmann::json::parse(slurp(chain().run + "/verdict.json"));
+  const auto j = nlohmann::json::parse(read_text(chain().run + "/verdict.json"));
   std::istringstream is(page("verdict.md"));
   const std::regex tick("`([^`]+)`");
   std::set<std::string> documented;

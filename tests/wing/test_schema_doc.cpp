@@ -7,16 +7,16 @@
 #include "libdel/io/product.hpp"
 #include "tests/docs/schema_page.hpp"
 
-using del::test::run;
+using del::test::run_bin;
 using del::test::TempDir;
 
 BOOST_AUTO_TEST_CASE(wing_h5_matches_docs_wing_md) {
   // The F-Wing here (tests/docs/test_schema_pages.cpp checks the FX-35 file of the chain).
   TempDir d;
   const std::string file = d.file("wing.h5");
-  const auto r = run(d, "wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + file);
+  const auto r = run_bin("wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + file);
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
-  del::test::check_against_page(file, del::test::slurp(DEL_SOURCE_DIR "/docs/wing.md"), "docs/wing.md", d, 20);
+  del::test::check_against_page(file, del::test::read_text(DEL_SOURCE_DIR "/docs/wing.md"), "docs/wing.md", d, 20);
 }
 
 BOOST_AUTO_TEST_CASE(xdmf_companion_points_at_real_datasets) {
@@ -24,9 +24,9 @@ BOOST_AUTO_TEST_CASE(xdmf_companion_points_at_real_datasets) {
   // is the DataItem's Dimensions, so ParaView can open it.
   TempDir d;
   const std::string file = d.file("wing.h5");
-  const auto r = run(d, "wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-atm.toml --resolution tiny -o " + file);
+  const auto r = run_bin("wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-atm.toml --resolution tiny -o " + file);
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
-  const std::string xdmf = del::test::slurp(d.file("wing.xdmf"));
+  const std::string xdmf = del::test::read_text(d.file("wing.xdmf"));
   BOOST_TEST(xdmf.find("<Xdmf Version=\"3.0\">") != std::string::npos);
   const del::io::InputFile in(file, del::io::schema::wing);
   const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*>wing\\.h5:(/[a-z0-9_/]+)</DataItem>");
@@ -48,11 +48,11 @@ BOOST_AUTO_TEST_CASE(same_input_gives_identical_meshes) {
   // data bit for bit (only uuid, created and paths may differ). Compared by h5diff.
   TempDir d;
   for (const char* name : {"a.h5", "b.h5"}) {
-    const auto r = run(d, "wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + d.file(name));
+    const auto r = run_bin("wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + d.file(name));
     BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   }
   for (const char* g : {"/structure", "/surface", "/coupling", "/planform", "/airfoil"}) {
     const std::string cmd = "h5diff -q " + d.file("a.h5") + " " + d.file("b.h5") + " " + g + " " + g;
-    BOOST_TEST(std::system(cmd.c_str()) == 0, g << " differs between two identical runs");
+    BOOST_TEST(del::test::run_program(cmd) == 0, g << " differs between two identical runs");
   }
 }
