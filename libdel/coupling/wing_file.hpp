@@ -8,11 +8,6 @@
 
 namespace del::coupling {
 
-// Deprecated aliases of the registry (libdel/io/schemas.hpp), kept while tests/coupling names
-// them; new code uses io::schema::wing.
-inline constexpr const char* wing_schema = io::schema::wing.name;
-inline constexpr int wing_schema_version = io::schema::wing.version;
-
 /// Writes every dataset of docs/wing.md into `out` (not committed here).
 /// `wing_text`: the wing definition file as read, kept for reproducibility.
 void write_wing_file(const WingModel& model, const std::string& wing_text, const io::OutputFile& out);

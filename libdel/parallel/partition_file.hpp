@@ -8,10 +8,6 @@
 
 namespace del::par {
 
-// Deprecated alias of the registry (libdel/io/schemas.hpp), kept while tests/partition names it;
-// new code uses io::schema::partition.
-inline constexpr const char* partition_schema = io::schema::partition.name;
-
 void write_partition(const io::OutputFile& out, const Partition& p);
 /// Reads the whole partition; `mesh` (when given) must be the file it was made from, and
 /// `n_ranks` (when > 0) must match, or the message names the partition command to rerun.

@@ -9,13 +9,6 @@
 
 namespace del::structure {
 
-// Deprecated aliases of the registry (libdel/io/schemas.hpp), kept while code outside this folder
-// still names them; new code uses io::schema::wing and io::schema::modes.
-inline constexpr const char* wing_schema = io::schema::wing.name;
-inline constexpr int wing_schema_version = io::schema::wing.version;
-inline constexpr const char* modes_schema = io::schema::modes.name;
-inline constexpr int modes_schema_version = io::schema::modes.version;
-
 struct Plate {
   PlateMesh mesh;
   PlateMaterial material;

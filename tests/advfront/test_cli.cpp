@@ -136,12 +136,12 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_no_mesh) {
 BOOST_AUTO_TEST_CASE(paranoid_checks_change_no_mesh) {
   // --paranoid tests every new front face against its neighbours; on a sound front it finds
   // nothing and the mesh is the same.
-  TempDir d;
+  TempDir d("advfront-paranoid");
   del::advfront::write_medit(fixtures::sphere_in_box(0.5, 1), d.file("box.mesh"));
-  const auto plain = run("--surface " + d.file("box.mesh") + " -o " + d.file("plain.h5"), d);
-  const auto paranoid = run("--surface " + d.file("box.mesh") + " --paranoid -o " + d.file("paranoid.h5"), d);
-  BOOST_REQUIRE_EQUAL(plain.code, 0);
-  BOOST_REQUIRE_EQUAL(paranoid.code, 0);
+  const auto plain = capture_program(advfront + "--surface " + d.file("box.mesh") + " -o " + d.file("plain.h5") + " 2>&1");
+  const auto paranoid = capture_program(advfront + "--surface " + d.file("box.mesh") + " --paranoid -o " + d.file("paranoid.h5") + " 2>&1");
+  BOOST_REQUIRE_EQUAL(plain.status, 0);
+  BOOST_REQUIRE_EQUAL(paranoid.status, 0);
   del::io::InputFile a(d.file("plain.h5"), del::io::schema::mesh), b(d.file("paranoid.h5"), del::io::schema::mesh);
   BOOST_CHECK(a.root().read<double>("nodes") == b.root().read<double>("nodes"));
   BOOST_CHECK(a.root().read<std::int32_t>("tets") == b.root().read<std::int32_t>("tets"));
@@ -153,8 +153,8 @@ BOOST_AUTO_TEST_CASE(sizes_given_must_be_positive) {
   TempDir d;
   del::advfront::write_medit(fixtures::cube(0.5), d.file("cube.mesh"));
   for (const std::string bad : {"--growth 0", "--growth -0.2", "--h-max 0"}) {
-    const auto r = run("--surface " + d.file("cube.mesh") + " " + bad + " -o " + d.file("mesh.h5"), d);
-    BOOST_CHECK_EQUAL(r.code, 3);
+    const auto r = capture_program(advfront + "--surface " + d.file("cube.mesh") + " " + bad + " -o " + d.file("mesh.h5") + " 2>&1");
+    BOOST_CHECK_EQUAL(r.status, 3);
     BOOST_CHECK_MESSAGE(r.out.find(bad.substr(0, bad.find(' '))) != std::string::npos, r.out);
     BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
   }

@@ -69,7 +69,7 @@ BOOST_AUTO_TEST_CASE(selective_mass_keeps_the_large_amplitude_first_bending_of_t
   const std::string wing = dir.file("wing.h5");
   const std::string cmd = std::string(DEL_BIN_DIR) + "/wingmesh -q " + DEL_SOURCE_DIR + "/data/wings/fx35-tdt.toml -o " + wing;
   BOOST_REQUIRE(test::run_program(cmd) == 0);
-  const io::InputFile file(wing, structure::wing_schema, structure::wing_schema_version);
+  const io::InputFile file(wing, del::io::schema::wing);
   const structure::Plate plate = structure::read_plate(file);
   const auto modes = structure::plate_modes(plate.mesh, plate.material, 1);
   const MassScaling rotary{6.0, 1.0}, selective{6.0, 1.0, 2.5};

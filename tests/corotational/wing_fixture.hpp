@@ -14,7 +14,7 @@ namespace del::corotational::testing {
 inline void write_wing(const std::string& path, const structure::PlateMesh& mesh, const structure::PlateMaterial& m,
                        double root_chord) {
   io::Provenance prov{"test", "test", ""};
-  io::OutputFile out(path, structure::wing_schema, structure::wing_schema_version, prov);
+  io::OutputFile out(path, del::io::schema::wing, prov);
   out.root().set_attr("model", std::string("test plate"));
   const auto pl = out.root().create_group("planform");
   pl.set_attr("root_chord", root_chord);

@@ -18,11 +18,11 @@ BOOST_AUTO_TEST_CASE(round_trip_and_quadrature_volume) {
   const auto model = coupling::build_wing_model(def, opt);
   const auto path = (std::filesystem::temp_directory_path() / ("del-wing-" + io::new_uuid() + ".h5")).string();
   {
-    io::OutputFile out(path, coupling::wing_schema, coupling::wing_schema_version, {"test", "test", ""});
+    io::OutputFile out(path, del::io::schema::wing, {"test", "test", ""});
     coupling::write_wing_file(model, "name = \"x\"\n", out);
     out.commit();
   }
-  const io::InputFile in(path, coupling::wing_schema, coupling::wing_schema_version);
+  const io::InputFile in(path, del::io::schema::wing);
   const auto w = coupling::read_wing_coupling(in);
   std::filesystem::remove(path);
 

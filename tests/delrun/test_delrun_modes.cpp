@@ -22,8 +22,8 @@ BOOST_AUTO_TEST_CASE(flow_and_structure_modes) {
   const std::string run = d.file("flow");
   std::string err;
   BOOST_REQUIRE(run_program(bin + "/delrun " + m + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-5 --max-steps 3000 -q -o " + run, &err) == 0);
-  const del::io::InputFile flow(run + "/flow.h5", "del.flow", 1);
-  const del::io::InputFile mesh(m, "del.mesh", 1);
+  const del::io::InputFile flow(run + "/flow.h5", del::io::schema::flow);
+  const del::io::InputFile mesh(m, del::io::schema::mesh);
   BOOST_TEST(flow.input_uuid("mesh") == mesh.uuid());
   // A symmetric wing at zero incidence carries no lift in the continuum; on this tiny mesh, whose
   // upper and lower halves are not mirror images, the converged CL is a discretisation error.

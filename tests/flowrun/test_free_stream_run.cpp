@@ -42,7 +42,7 @@ BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_and_flow_file_round_trips) {
     BOOST_TEST(s.end.step == 30);
     const FlowConditions c = resolve_conditions(o);
 
-    const io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
+    const io::InputFile mesh(d.file("mesh.h5"), del::io::schema::mesh);
     const RestartState r = read_restart(s.flow_file, mesh, s.n_nodes);
     // Round-off: each step adds a few ulps of the O(1e5) energy; 30 steps stay below 1e-13.
     const double dev = deviation_from(r.w, c.free_stream(), c.gamma);
@@ -53,7 +53,7 @@ BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_and_flow_file_round_trips) {
     BOOST_TEST(std::abs(s.coef.cd) < 1e-9);
 
     // Schema, lineage and units-bearing attributes.
-    const io::InputFile flow(s.flow_file, "del.flow", 1);
+    const io::InputFile flow(s.flow_file, del::io::schema::flow);
     BOOST_TEST(flow.input_uuid("mesh") == uuid);
     BOOST_TEST(flow.root().attr_string("mode") == (steady ? "steady" : "time-accurate"));
     BOOST_TEST(flow.root().attr_double("pressure") == 1.225 * c.speed_of_sound * c.speed_of_sound / 1.4);

@@ -29,7 +29,7 @@ BOOST_AUTO_TEST_CASE(restart_continues_bit_for_bit) {
   spec.bump_thickness = 0.08;  // the flow is not uniform: every step changes the state
   write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   const Log log("test", true);
-  const io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
+  const io::InputFile mesh(d.file("mesh.h5"), del::io::schema::mesh);
 
   FlowRunOptions full = base_options(d.file("mesh.h5"), d.file("full"));
   full.mach = 0.7;
@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
     BOOST_TEST(msg.find("at step") != std::string::npos);
     BOOST_TEST(msg.find("node") != std::string::npos);
     BOOST_TEST(msg.find("flow.h5") != std::string::npos);
-    const io::InputFile flow(d.file("run/flow.h5"), "del.flow", 1);
+    const io::InputFile flow(d.file("run/flow.h5"), del::io::schema::flow);
     BOOST_TEST(flow.root().attr_string("status") == "diverged");
     const long saved = flow.root().attr_int("step");
     BOOST_TEST(msg.find("at step " + std::to_string(saved + 1)) != std::string::npos);

@@ -30,7 +30,7 @@ BOOST_AUTO_TEST_CASE(symmetric_body_at_zero_incidence_has_zero_lift) {
   o.max_steps = 300;
   const FlowRunSummary s = run_flow_case(o, test_provenance(), log);
 
-  const io::InputFile flow(s.flow_file, "del.flow", 1);
+  const io::InputFile flow(s.flow_file, del::io::schema::flow);
   const auto cp = flow.root().read<double>("surface/cp");
   const auto xs = flow.root().read<double>("surface/x");
   double cp_max = 0;
@@ -83,10 +83,10 @@ BOOST_AUTO_TEST_CASE(steady_run_reaches_the_requested_residual_drop) {
   // Steady state conserves mass: the inflow and outflow mass fluxes (nodal rho u_x integrated
   // over the x faces) agree. Tolerance 1e-3: the nodal trapezoid is not the scheme's boundary
   // flux (which uses the far-field states), and the residual is 1e-5 of its start, not zero.
-  const io::InputFile flow(s.flow_file, "del.flow", 1);
+  const io::InputFile flow(s.flow_file, del::io::schema::flow);
   const auto w = flow.root().read<double>("flow/W");
   const auto x = flow.root().read<double>("mesh/nodes");
-  const io::InputFile mesh(d.file("mesh.h5"), "del.mesh", 1);
+  const io::InputFile mesh(d.file("mesh.h5"), del::io::schema::mesh);
   const auto faces = mesh.root().read<std::int32_t>("boundary/faces");
   const auto tags = mesh.root().read<std::int32_t>("boundary/tags");
   double flux[2] = {0, 0};

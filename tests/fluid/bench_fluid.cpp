@@ -49,7 +49,7 @@ Case file_case(const std::string& path) {
   o.speed_of_sound = 1.0;
   o.max_steps = 1;  // only to pass the run checks: the benchmark marches by itself
   const auto c = flowrun::resolve_conditions(o);
-  const io::InputFile f(path, "del.mesh", 1);
+  const io::InputFile f(path, del::io::schema::mesh);
   auto m = flowrun::read_flow_mesh(f, c);
   // 0.2 mm peak motion: the flat cells at the wing (advfront README) must not tangle.
   return {path, std::move(m.x), std::move(m.tets), std::move(m.faces), c.free_stream(), 0.01};

@@ -25,7 +25,7 @@ std::vector<T> data(const del::io::InputFile& f, const std::string& name) {
 
 /// Every dataset of del.mesh/1 that describes the mesh is equal.
 void expect_same_mesh_h5(const std::string& a_path, const std::string& b_path) {
-  const del::io::InputFile a(a_path, "del.mesh", 1), b(b_path, "del.mesh", 1);
+  const del::io::InputFile a(a_path, del::io::schema::mesh), b(b_path, del::io::schema::mesh);
   BOOST_TEST(data<double>(a, "nodes") == data<double>(b, "nodes"));
   for (const char* n : {"tets", "edges", "faces", "face_cells", "node_tags", "boundary/faces", "boundary/tags",
                         "boundary/face_index", "boundary/cells"})
@@ -38,7 +38,7 @@ void expect_same_mesh_h5(const std::string& a_path, const std::string& b_path) {
 /// Same mesh up to numbering: the cells as sets of corner coordinates, the boundary faces with
 /// their tags, the fixed wing block row for row.
 void expect_same_mesh_renumbered(const std::string& a_path, const std::string& b_path) {
-  const del::io::InputFile a(a_path, "del.mesh", 1), b(b_path, "del.mesh", 1);
+  const del::io::InputFile a(a_path, del::io::schema::mesh), b(b_path, del::io::schema::mesh);
   using P = std::array<double, 3>;
   const auto cells = [](const del::io::InputFile& f) {
     const auto x = data<double>(f, "nodes");
@@ -76,7 +76,7 @@ double one_step_residual(const TempDir& d, const std::string& mesh, const std::s
   const std::string run = d.file("run-" + name);
   BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + mesh + " " + d.file("wing.h5") +
                          " --steady --mach 0.93 --density 0.08 --max-steps 1 -q -o " + run), 0);
-  const del::io::InputFile flow(run + "/flow.h5", "del.flow", 1);
+  const del::io::InputFile flow(run + "/flow.h5", del::io::schema::flow);
   return flow.root().attr_double("residual");
 }
 
@@ -97,7 +97,7 @@ BOOST_AUTO_TEST_CASE(round_trip_through_every_format) {
       const std::string back = d.file(file + ".h5");
       BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file(file) + " " + w + " --keep-order -o " + back), 0);
       expect_same_mesh_h5(m, back);
-      const del::io::InputFile in(back, "del.mesh", 1), wing(w, "del.wing", 1);
+      const del::io::InputFile in(back, del::io::schema::mesh), wing(w, del::io::schema::wing);
       in.require_made_from("wing", wing);
       // Lineage: the checksum is the file's SHA-256 as the system's sha256sum computes it.
       BOOST_TEST(in.root().attr_string("input.mesh.sha256") == capture_program("sha256sum " + d.file(file)).out.substr(0, 64));
@@ -179,7 +179,7 @@ BOOST_AUTO_TEST_CASE(refusals_exit_3_and_leave_no_mesh) {
   // A cavity: one cell away from the boundary removed; its faces are boundary faces no group tags.
   {
     auto cav = del::meshimport::read_mesh_h5(m);
-    const del::io::InputFile mf(m, "del.mesh", 1);
+    const del::io::InputFile mf(m, del::io::schema::mesh);
     const auto node_tags = mf.root().read<std::int32_t>("node_tags");
     const auto inner = std::find_if(cav.tets.begin(), cav.tets.end(), [&](const std::array<int, 4>& c) {
       return std::all_of(c.begin(), c.end(), [&](int k) { return node_tags[k] == 0; });
@@ -202,7 +202,7 @@ BOOST_AUTO_TEST_CASE(delrun_runs_other_tags_given_their_kind) {
   // The ceiling imported as tag 9, a tag docs/wings.md does not have.
   const std::string m9 = d.file("m9.h5");
   BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("m.su2") + " " + w + " --tag ceiling=9 -o " + m9), 0);
-  const del::io::InputFile f(m9, "del.mesh", 1);
+  const del::io::InputFile f(m9, del::io::schema::mesh);
   const auto tags = f.root().read<std::int32_t>("boundary/tags");
   BOOST_TEST(std::count(tags.begin(), tags.end(), 9) > 0);
   BOOST_TEST(std::count(tags.begin(), tags.end(), 7) == 0);

@@ -43,7 +43,7 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
                          d.file("gmsh.log") + " 2>&1"), 0);
   const std::string w = d.file("wing.h5"), imp = d.file("imported.h5");
   BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront --import " + d.file("vol.msh") + " " + w + " -o " + imp), 0);
-  const del::io::InputFile mesh(imp, "del.mesh", 1), wing(w, "del.wing", 1);
+  const del::io::InputFile mesh(imp, del::io::schema::mesh), wing(w, del::io::schema::wing);
   mesh.require_made_from("wing", wing);
   const auto wn = wing.root().read<double>("surface/nodes", {0, 3});
   const auto x = mesh.root().read<double>("nodes", {0, 3});
@@ -67,7 +67,7 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
   BOOST_REQUIRE_EQUAL(run_program("gmsh -3 -v 0 -save_all " + d.file("plain.geo") + " -format msh22 -o " + d.file("plain.msh")), 0);
   BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("plain.msh") + " " + w + " -o " + d.file("plain.h5")), 0);
   {
-    const del::io::InputFile p(d.file("plain.h5"), "del.mesh", 1);
+    const del::io::InputFile p(d.file("plain.h5"), del::io::schema::mesh);
     const auto pt = p.root().read<std::int32_t>("boundary/tags");
     for (int t = 1; t <= 7; ++t) BOOST_TEST(std::count(pt.begin(), pt.end(), t) == std::count(tags.begin(), tags.end(), t), "tag " << t);
   }
@@ -79,7 +79,7 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
     BOOST_REQUIRE_EQUAL(run_program("gmsh -v 0 " + d.file("vol.msh") + " -save -format " + fmt + bin_flag + " -o " + f), 0);
     const std::string h = f + ".h5";
     BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + f + " " + w + " -o " + h), 0);
-    const del::io::InputFile g(h, "del.mesh", 1);
+    const del::io::InputFile g(h, del::io::schema::mesh);
     BOOST_TEST(g.root().read<double>("nodes") == mesh.root().read<double>("nodes"), f);
     BOOST_TEST(g.root().read<std::int32_t>("tets") == t0, f);
     BOOST_TEST(g.root().read<std::int32_t>("boundary/tags") == tags, f);
@@ -90,7 +90,7 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
   const std::string run = d.file("run");
   BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + imp + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-4 "
                          "--max-steps 1000 -q -o " + run), 0);
-  const del::io::InputFile flow(run + "/flow.h5", "del.flow", 1);
+  const del::io::InputFile flow(run + "/flow.h5", del::io::schema::flow);
   BOOST_TEST(flow.root().attr_string("status") == "converged");
   BOOST_TEST_MESSAGE("steady run: " << flow.root().attr_int("step") << " steps, residual "
                                     << flow.root().attr_double("residual") / flow.root().attr_double("residual_first")

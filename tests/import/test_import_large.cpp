@@ -35,7 +35,7 @@ BOOST_AUTO_TEST_CASE(one_million_cells_under_10_s_and_1_GB) {
   BOOST_TEST_MESSAGE("import of " << 6 * n * n * n << " cells: " << cpu << " s CPU, peak " << peak_mb << " MB");
   BOOST_TEST(cpu < 10.0);
   BOOST_TEST(peak_mb < 1024.0);
-  const del::io::InputFile f(out, "del.mesh", 1);
+  const del::io::InputFile f(out, del::io::schema::mesh);
   BOOST_TEST(f.root().attr_int("n_tets") == 6L * n * n * n);
   BOOST_TEST(f.root().attr_int("n_nodes") == static_cast<std::int64_t>(n + 1) * (n + 1) * (n + 1));
   BOOST_TEST(f.root().attr_int("import.reoriented_cells") == 0);

@@ -26,7 +26,7 @@ void write_mesh(const std::string& path, double shift) {
     const int e = id(0, j, 1), f = id(1, j, 1), g = id(0, j + 1, 1), h = id(1, j + 1, 1);
     t.insert(t.end(), {a, b, d, f, a, d, c, g, a, f, e, g, d, f, h, g, a, d, g, f});
   }
-  del::io::OutputFile out(path, "del.mesh", 1, prov);
+  del::io::OutputFile out(path, del::io::schema::mesh, prov);
   out.root().write("nodes", x, {12, 3});
   out.root().write("tets", t, {10, 4});
   out.commit();
@@ -43,7 +43,7 @@ BOOST_AUTO_TEST_CASE(partition_program_and_lineage) {
   std::string err;
   const std::string part = d.file("part-2x1.h5");
   BOOST_REQUIRE(run_program(bin + "/partition " + mesh + " --parts 2 --ghost-layers 1 -o " + part, &err) == 0);
-  const del::io::InputFile m(mesh, "del.mesh", 1), o(other, "del.mesh", 1), pf(part, del::par::partition_schema, 1);
+  const del::io::InputFile m(mesh, del::io::schema::mesh), o(other, del::io::schema::mesh), pf(part, del::io::schema::partition);
   const auto p = del::par::read_partition(pf, &m, 2);
   BOOST_TEST(p.n_parts == 2);
   BOOST_TEST(p.ranks[0].n_owned() + p.ranks[1].n_owned() == 12);

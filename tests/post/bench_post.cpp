@@ -30,13 +30,13 @@ int main() {
   const std::size_t n_nodes = 300, n_dof = 5 * n_nodes, k = 8, steps = 1000000, every = 100;
   constexpr double pi = std::numbers::pi;
   {
-    del::io::OutputFile w(wing, "del.wing", 1, prov);
+    del::io::OutputFile w(wing, del::io::schema::wing, prov);
     w.commit();
   }
-  const del::io::InputFile win(wing, "del.wing", 1);
+  const del::io::InputFile win(wing, del::io::schema::wing);
   {
     // Modes: unit vectors on the first k freedoms with unit mass (M = I): orthonormal.
-    del::io::OutputFile out(modes, "del.modes", 1, prov);
+    del::io::OutputFile out(modes, del::io::schema::modes, prov);
     out.add_input("wing", win);
     std::vector<double> shapes(k * n_dof, 0.0);
     for (std::size_t m = 0; m < k; ++m) shapes[m * n_dof + 5 * m + 2] = 1.0;

@@ -22,10 +22,10 @@ int main(int argc, char** argv) {
   const std::string config = "mach = " + std::to_string(mach) + "\ndensity = " + std::to_string(rho) + "\nkind = \"" + kind + "\"\n";
   const del::io::Provenance prov{"synthetic_run", "synthetic_run " + kind, config};
   {
-    del::io::OutputFile w(dir + "/wing.h5", "del.wing", 1, prov);
+    del::io::OutputFile w(dir + "/wing.h5", del::io::schema::wing, prov);
     w.commit();
   }
-  const del::io::InputFile wing(dir + "/wing.h5", "del.wing", 1);
+  const del::io::InputFile wing(dir + "/wing.h5", del::io::schema::wing);
   // Gram-Schmidt in the M inner product of three vectors gives the modes.
   const double m[3] = {2, 1, 1};
   double phi[3][3] = {{1, 1, 1}, {1, -1, 0}, {1, 1, -3}};
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   }
   const double f[3] = {2.0, 6.5, 11.0};
   {
-    del::io::OutputFile out(dir + "/modes.h5", "del.modes", 1, prov);
+    del::io::OutputFile out(dir + "/modes.h5", del::io::schema::modes, prov);
     out.add_input("wing", wing);
     std::vector<double> shapes;
     for (auto& row : phi) shapes.insert(shapes.end(), row, row + 3);

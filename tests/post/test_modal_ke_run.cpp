@@ -21,7 +21,7 @@ BOOST_AUTO_TEST_CASE(modal_energies_of_a_structure_only_run) {
                    "--rotary-scaling 1 --in-plane-scaling 1 --state-every 50 -q -o " + run) == 0);
   const std::string mk = d.file("mke.h5");
   BOOST_REQUIRE(run_program(bin + "/modal-ke " + run + "/history.h5 " + m + " --modes 175 -q -o " + mk) == 0);
-  const del::io::InputFile f(mk, "del.modal-ke", 1);
+  const del::io::InputFile f(mk, del::io::schema::modal_ke);
   del::h5::Dims dims;
   const auto ke = f.root().read<double>("kinetic_energy", {0, 175}, &dims);
   const auto total = f.root().read<double>("total_kinetic_energy", {dims[0], 1});

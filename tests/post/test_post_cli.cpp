@@ -27,12 +27,12 @@ using del::test::TempDir;
 // phi2 = (1, -2)/sqrt(6) are M-orthonormal.
 void write_case(const TempDir& c, const std::string& wing_of_history, int n_samples = 2000, int bad_sample = -1) {
   for (const auto& w : {std::string("wing.h5"), std::string("other-wing.h5")}) {
-    OutputFile out(c.file(w), "del.wing", 1, prov);
+    OutputFile out(c.file(w), del::io::schema::wing, prov);
     out.commit();
   }
-  del::io::InputFile wing(c.file("wing.h5"), "del.wing", 1), hw(c.file(wing_of_history), "del.wing", 1);
+  del::io::InputFile wing(c.file("wing.h5"), del::io::schema::wing), hw(c.file(wing_of_history), del::io::schema::wing);
   {
-    OutputFile out(c.file("modes.h5"), "del.modes", 1, prov);
+    OutputFile out(c.file("modes.h5"), del::io::schema::modes, prov);
     out.add_input("wing", wing);
     const double a = 1 / std::sqrt(3.0), b = 1 / std::sqrt(6.0);
     out.root().write("shapes", std::vector<double>{a, a, b, -2 * b}, {2, 2, 1});
@@ -65,7 +65,7 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
   write_case(c, "wing.h5");
   const std::string bin = DEL_BIN_DIR;
   BOOST_REQUIRE(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5") + " -q") == 0);
-  del::io::InputFile mk(c.file("mke.h5"), "del.modal-ke", 1);
+  del::io::InputFile mk(c.file("mke.h5"), del::io::schema::modal_ke);
   const auto v = mk.root().read<double>("modal_velocity", {2000, 2});
   const auto un = mk.root().read<double>("uncaptured_fraction", {2000, 1});
   const double w1 = 2 * pi * 2.0, w2 = 2 * pi * 7.0;
@@ -120,7 +120,7 @@ BOOST_AUTO_TEST_CASE(histories_that_cannot_be_analysed) {
     // A history written without the structural state (a rigid-wing flow run): nothing to project.
     TempDir c("post");
     write_case(c, "wing.h5", 100);
-    del::io::InputFile wing(c.file("wing.h5"), "del.wing", 1);
+    del::io::InputFile wing(c.file("wing.h5"), del::io::schema::wing);
     {
       del::io::HistoryWriter h(c.file("rigid.h5"), del::io::HistoryLayout{{"time", "tip_plunge", "tip_pitch"}, 0, 0, 1.0, 2.0},
                                prov, {{"wing", &wing}});

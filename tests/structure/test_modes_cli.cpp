@@ -60,8 +60,8 @@ BOOST_AUTO_TEST_CASE(modes_writes_a_valid_modes_file) {
   BOOST_TEST(std::regex_search(out, std::regex(R"(\n\s+1\s+6\.8\d+\s.*1B)")), out);  // 1B near 6.86 Hz
   BOOST_TEST(err.find("81 nodes") != std::string::npos, err);
 
-  const InputFile wing(d.file("wing.h5"), "del.wing", 1);
-  const InputFile modes(d.file("modes.h5"), "del.modes", 1);
+  const InputFile wing(d.file("wing.h5"), del::io::schema::wing);
+  const InputFile modes(d.file("modes.h5"), del::io::schema::modes);
   modes.require_made_from("wing", wing);
   const auto& r = modes.root();
   BOOST_TEST(r.attr_string("dof_layout") == "u,v,w,beta_x,beta_y");

@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(good_run_writes_the_product_quickly) {
   BOOST_TEST(r.out.find("aspect ratio 2.67") != std::string::npos);
   BOOST_TEST(r.out.find("TE sweep -11.7") != std::string::npos);
 
-  const del::io::InputFile in(d.file("wing.h5"), "del.wing", 1);
+  const del::io::InputFile in(d.file("wing.h5"), del::io::schema::wing);
   BOOST_TEST(in.root().attr_string("model") == "fx35-tdt");
   const auto p = in.root().open_group("planform");
   BOOST_TEST(p.attr_double("aspect_ratio") == 4 * 0.832 / 1.245, boost::test_tools::tolerance(1e-12));
@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(root_chord_in_metres_scales_every_length) {
   const auto r = capture_program(bin + "wingmesh " + d.file("big.toml") + " --airfoils " + airfoils + " --resolution tiny -o " +
                             d.file("wing.h5"));
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
-  const del::io::InputFile in(d.file("wing.h5"), "del.wing", 1);
+  const del::io::InputFile in(d.file("wing.h5"), del::io::schema::wing);
   const auto p = in.root().open_group("planform");
   BOOST_TEST(p.attr_double("semispan") == 2.5 * 0.832, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(p.attr_double("area") == 2.5 * 2.5 * 0.832 * 1.245 / 2, boost::test_tools::tolerance(1e-12));

@@ -89,7 +89,7 @@ std::string write_checkpoint(const std::string& dir, const CoupledState& s, cons
   fs::create_directories(dir);
   const std::string path = (fs::path(dir) / file_name(s.step)).string();
   {
-    io::OutputFile out(path, checkpoint_schema, checkpoint_version, prov);
+    io::OutputFile out(path, io::schema::checkpoint, prov);
     for (const auto& [role, f] : inputs) out.add_input(role, *f);
     const auto& r = out.root();
     const auto n = static_cast<std::uint64_t>(s.w.cols());
@@ -130,7 +130,7 @@ std::string write_checkpoint(const std::string& dir, const CoupledState& s, cons
 Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint c;
   c.path = path;
-  const io::InputFile in(path, checkpoint_schema, checkpoint_version);
+  const io::InputFile in(path, io::schema::checkpoint);
   const auto& r = in.root();
   CoupledState& s = c.state;
   s.time = r.attr_double("time");

@@ -15,10 +15,6 @@
 
 namespace del::coupled {
 
-// Deprecated aliases of the registry (libdel/io/schemas.hpp); new code uses io::schema::checkpoint.
-inline constexpr const char* checkpoint_schema = io::schema::checkpoint.name;
-inline constexpr int checkpoint_version = io::schema::checkpoint.version;
-
 struct CheckpointExtras {
   long series_rows = 0, state_rows = 0;  ///< history.h5 rows written up to this state
   long snapshots = 0;                    ///< flow snapshots written up to this state

@@ -94,7 +94,7 @@ void write_flow_file(const std::string& path, const io::Provenance& prov, const 
                      std::span<const double> residual_rho) {
   io::Provenance p = prov;
   p.config = prov.config + "\n# resolved flow conditions\n" + c.to_toml();
-  io::OutputFile out(path, flow_schema, flow_version, p);
+  io::OutputFile out(path, io::schema::flow, p);
   out.add_input("mesh", mesh);
   if (wing) out.add_input("wing", *wing);
   const auto& r = out.root();
@@ -166,7 +166,7 @@ void write_flow_file(const std::string& path, const io::Provenance& prov, const 
 }
 
 RestartState read_restart(const std::string& path, const io::InputFile& mesh, Index n_nodes) {
-  const io::InputFile in(path, flow_schema, flow_version);
+  const io::InputFile in(path, io::schema::flow);
   in.require_made_from("mesh", mesh);
   const auto& r = in.root();
   RestartState s;

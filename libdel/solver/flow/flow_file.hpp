@@ -11,10 +11,6 @@
 
 namespace del::flowrun {
 
-// Deprecated aliases of the registry (libdel/io/schemas.hpp); new code uses io::schema::flow.
-inline constexpr const char* flow_schema = io::schema::flow.name;
-inline constexpr int flow_version = io::schema::flow.version;
-
 /// Where a run stands (the attributes of flow.h5 that a restart continues from).
 struct RunPoint {
   double time = 0;            ///< s (steady: 0)
