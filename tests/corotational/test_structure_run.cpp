@@ -21,14 +21,21 @@ const corotational::testing::WingFiles& the_case() {
   return c;
 }
 
-}  // namespace
-
-BOOST_AUTO_TEST_CASE(kick_in_first_bending_is_neutral_and_conserves_energy) {
+// A run of the case's plate into <case>/<folder>, every other option at its default.
+solver::StructureRunOptions run_options(const std::string& folder) {
   const auto& c = the_case();
   solver::StructureRunOptions o;
   o.wing = c.wing;
   o.modes = c.modes;
-  o.run_dir = (c.dir / "run").string();
+  o.run_dir = (c.dir / folder).string();
+  return o;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(kick_in_first_bending_is_neutral_and_conserves_energy) {
+  const auto& c = the_case();
+  solver::StructureRunOptions o = run_options("run");
   o.kick_mode = "1B";
   o.kick_velocity = 0.01;
   o.cycles = 12;
@@ -74,10 +81,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_exit_3) {
       BOOST_TEST_MESSAGE(what << " -> " << e.what());
     }
   };
-  solver::StructureRunOptions o;
-  o.wing = c.wing;
-  o.modes = c.modes;
-  o.run_dir = (c.dir / "bad").string();
+  solver::StructureRunOptions o = run_options("bad");
   o.cycles = 0.1;
   auto m = o;
   m.wing = c.other;  // modes.h5 was not made from this wing.h5
@@ -102,11 +106,7 @@ BOOST_AUTO_TEST_CASE(static_tip_load_start_is_released_from_equilibrium) {
   // plate swings through the flat state, and kinetic + strain energy stays constant to 1e-4: the
   // release puts a little energy into every mode, and the five-stage scheme damps the highest ones
   // (omega dt near the safety limit 3.6: |P| ~ 0.98 per step), measured 9e-6 in one cycle.
-  const auto& c = the_case();
-  solver::StructureRunOptions o;
-  o.wing = c.wing;
-  o.modes = c.modes;
-  o.run_dir = (c.dir / "tip").string();
+  solver::StructureRunOptions o = run_options("tip");
   o.tip_load = 50;
   o.cycles = 1;
   const auto s = solver::run_structure_only(o, io::Provenance{"test", "test", ""}, Log("test", true));

@@ -29,10 +29,7 @@ inline FlowRunOptions base_options(const std::string& mesh, const std::string& r
 
 /// The base options of a run in d/run on a bump channel of nx x nz cells (written to d/mesh.h5).
 inline FlowRunOptions channel_run(const TempDir& d, int nx, int nz, double bump_thickness) {
-  ChannelSpec spec;
-  spec.nx = nx;
-  spec.nz = nz;
-  spec.bump_thickness = bump_thickness;
+  const ChannelSpec spec{.nx = nx, .nz = nz, .bump_thickness = bump_thickness};
   write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   return base_options(d.file("mesh.h5"), d.file("run"));
 }

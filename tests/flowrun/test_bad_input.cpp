@@ -45,10 +45,7 @@ void expect_bad(const FlowRunOptions& o, const std::string& needle) {
 
 BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
   TempDir d("bad_input");
-  ChannelSpec spec;
-  spec.nx = 6;
-  spec.nz = 2;
-  spec.bump_thickness = 0.02;
+  const ChannelSpec spec{.nx = 6, .nz = 2, .bump_thickness = 0.02};
   const auto mesh = make_channel(spec);
   write_mesh_file(d.file("mesh.h5"), mesh);
   write_mesh_file(d.file("not_a_mesh.h5"), mesh, "del.wing");

@@ -18,10 +18,7 @@ int run(const std::string& args) { return ::del::test::run_program(std::string(F
 
 BOOST_AUTO_TEST_CASE(program_exit_statuses_and_run_folder) {
   TempDir d("cli");
-  ChannelSpec spec;
-  spec.nx = 12;
-  spec.nz = 3;
-  spec.bump_thickness = 0.05;
+  const ChannelSpec spec{.nx = 12, .nz = 3, .bump_thickness = 0.05};
   write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   const std::string base = d.file("mesh.h5") + " --ref-area 0.25 --ref-chord 1 --density 1.2 -o " + d.file("run");
   BOOST_TEST(run(base + " --mach 0 --steady") == 3);

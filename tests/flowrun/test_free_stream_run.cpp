@@ -26,10 +26,8 @@ double deviation_from(const fluid::State& w, const fluid::FreeStream& fs, double
 
 BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_and_flow_file_round_trips) {
   TempDir d("free_stream");
-  ChannelSpec spec;
-  spec.nx = 12;
-  spec.nz = 4;
-  spec.bump_thickness = 0.0;  // flat floor, its middle third tagged as the wing (moving wall, at rest)
+  // flat floor, its middle third tagged as the wing (moving wall, at rest)
+  const ChannelSpec spec{.nx = 12, .nz = 4, .bump_thickness = 0.0};
   const std::string uuid = write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   const Log log("test", true);
 

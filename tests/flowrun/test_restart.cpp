@@ -23,10 +23,8 @@ std::vector<double> series(const std::string& history) {
 
 BOOST_AUTO_TEST_CASE(restart_continues_bit_for_bit) {
   TempDir d("restart");
-  ChannelSpec spec;
-  spec.nx = 16;
-  spec.nz = 4;
-  spec.bump_thickness = 0.08;  // the flow is not uniform: every step changes the state
+  // the flow is not uniform: every step changes the state
+  const ChannelSpec spec{.nx = 16, .nz = 4, .bump_thickness = 0.08};
   write_mesh_file(d.file("mesh.h5"), make_channel(spec));
   const Log log("test", true);
   const io::InputFile mesh(d.file("mesh.h5"), del::io::schema::mesh);

@@ -16,11 +16,9 @@ using namespace del::flowrun::test;
 
 BOOST_AUTO_TEST_CASE(symmetric_body_at_zero_incidence_has_zero_lift) {
   TempDir d("symmetric");
-  ChannelSpec spec;
-  spec.nx = 24;
-  spec.nz = 5;
-  spec.mirror = true;          // floor bump and its mirror image on the ceiling, both tag 1 (the body)
-  spec.bump_thickness = 0.06;  // 6 % of the bump length
+  // floor bump and its mirror image on the ceiling, both tag 1 (the body)
+  // 6 % of the bump length
+  const ChannelSpec spec{.nx = 24, .nz = 5, .bump_thickness = 0.06, .mirror = true};
   const auto mesh = make_channel(spec);
   write_mesh_file(d.file("mesh.h5"), mesh);
   const Log log("test", true);
