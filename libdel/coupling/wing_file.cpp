@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <numbers>
 
 #include "libdel/core/error.hpp"
@@ -111,42 +111,34 @@ void write_wing_file(const WingModel& m, const std::string& wing_text, const io:
 }
 
 void write_wing_xdmf(const WingModel& m, const std::string& h5_name, const std::string& xdmf_path) {
-  const std::string tmp = xdmf_path + ".tmp";
-  {
-    std::ofstream x(tmp);
-    DEL_REQUIRE(x, "cannot write " << xdmf_path);
-    auto item = [&](const std::string& dims, const char* type, int precision, const std::string& path) {
-      x << "        <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
-        << "\" Format=\"HDF\">" << h5_name << ":" << path << "</DataItem>\n";
-    };
-    auto grid = [&](const std::string& name, Eigen::Index n, Eigen::Index t, const std::string& g) {
-      const std::string ns = std::to_string(n), ts = std::to_string(t);
-      x << "    <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
-        << "      <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << ts << "\">\n";
-      item(ts + " 3", "Int", 4, g + "/tris");
-      x << "      </Topology>\n      <Geometry GeometryType=\"XYZ\">\n";
-      item(ns + " 3", "Float", 8, g + "/nodes");
-      x << "      </Geometry>\n";
-    };
-    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
-    grid("structure", m.plate.nodes.rows(), m.plate.tris.rows(), "/structure");
-    x << "      <Attribute Name=\"clamped\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    item(std::to_string(m.plate.nodes.rows()), "UChar", 1, "/structure/clamped");
-    x << "      </Attribute>\n    </Grid>\n";
-    grid("surface", m.surface.nodes.rows(), m.surface.tris.rows(), "/surface");
-    x << "      <Attribute Name=\"tri_side\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
-    item(std::to_string(m.surface.tris.rows()), "UChar", 1, "/surface/tri_side");
-    x << "      </Attribute>\n      <Attribute Name=\"node_z0\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    item(std::to_string(m.surface.nodes.rows()), "Float", 8, "/coupling/node_z0");
-    x << "      </Attribute>\n      <Attribute Name=\"node_host\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    item(std::to_string(m.surface.nodes.rows()), "Int", 4, "/coupling/node_host");
-    x << "      </Attribute>\n    </Grid>\n  </Domain>\n</Xdmf>\n";
-    DEL_REQUIRE(x.good(), "writing " << xdmf_path << " failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, xdmf_path, ec);
-  if (ec) std::filesystem::remove(tmp);
-  DEL_REQUIRE(!ec, "cannot rename " << tmp << " to " << xdmf_path << ": " << ec.message());
+  std::ostringstream x;
+  auto item = [&](const std::string& dims, const char* type, int precision, const std::string& path) {
+    x << "        <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
+      << "\" Format=\"HDF\">" << h5_name << ":" << path << "</DataItem>\n";
+  };
+  auto grid = [&](const std::string& name, Eigen::Index n, Eigen::Index t, const std::string& g) {
+    const std::string ns = std::to_string(n), ts = std::to_string(t);
+    x << "    <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
+      << "      <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << ts << "\">\n";
+    item(ts + " 3", "Int", 4, g + "/tris");
+    x << "      </Topology>\n      <Geometry GeometryType=\"XYZ\">\n";
+    item(ns + " 3", "Float", 8, g + "/nodes");
+    x << "      </Geometry>\n";
+  };
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
+  grid("structure", m.plate.nodes.rows(), m.plate.tris.rows(), "/structure");
+  x << "      <Attribute Name=\"clamped\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+  item(std::to_string(m.plate.nodes.rows()), "UChar", 1, "/structure/clamped");
+  x << "      </Attribute>\n    </Grid>\n";
+  grid("surface", m.surface.nodes.rows(), m.surface.tris.rows(), "/surface");
+  x << "      <Attribute Name=\"tri_side\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+  item(std::to_string(m.surface.tris.rows()), "UChar", 1, "/surface/tri_side");
+  x << "      </Attribute>\n      <Attribute Name=\"node_z0\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+  item(std::to_string(m.surface.nodes.rows()), "Float", 8, "/coupling/node_z0");
+  x << "      </Attribute>\n      <Attribute Name=\"node_host\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+  item(std::to_string(m.surface.nodes.rows()), "Int", 4, "/coupling/node_host");
+  x << "      </Attribute>\n    </Grid>\n  </Domain>\n</Xdmf>\n";
+  io::write_text_atomically(xdmf_path, x.str());
 }
 
 }  // namespace del::coupling

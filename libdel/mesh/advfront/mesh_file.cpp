@@ -2,7 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "libdel/core/error.hpp"
 
@@ -71,36 +71,31 @@ void write_mesh(const io::OutputFile& out, const TetMesh& m, const Topology& top
 
 void write_xdmf(const std::string& h5_path, const std::string& xdmf_path, const TetMesh& m, const Topology& top) {
   const std::string h5 = std::filesystem::path(h5_path).filename().string();
-  const std::string tmp = xdmf_path + ".tmp";
-  {
-    std::ofstream x(tmp);
-    DEL_REQUIRE(x, "cannot write '" << xdmf_path << "'");
-    const auto nn = m.nodes.size(), nt = m.tets.size(), nb = top.boundary_faces.size();
-    x << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      << "<Grid Name=\"volume\" GridType=\"Uniform\">\n"
-      << "  <Topology TopologyType=\"Tetrahedron\" NumberOfElements=\"" << nt << "\">\n"
-      << "    <DataItem Dimensions=\"" << nt << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
-      << ":/tets</DataItem>\n  </Topology>\n"
-      << "  <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << nn
-      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/nodes</DataItem>\n  </Geometry>\n"
-      << "  <Attribute Name=\"min_dihedral_rad\" Center=\"Cell\">\n    <DataItem Dimensions=\"" << nt
-      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
-      << ":/quality/cell_min_dihedral</DataItem>\n  </Attribute>\n"
-      << "  <Attribute Name=\"radius_ratio\" Center=\"Cell\">\n    <DataItem Dimensions=\"" << nt
-      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
-      << ":/quality/cell_radius_ratio</DataItem>\n  </Attribute>\n</Grid>\n"
-      << "<Grid Name=\"boundary\" GridType=\"Uniform\">\n"
-      << "  <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << nb << "\">\n"
-      << "    <DataItem Dimensions=\"" << nb << " 3\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
-      << ":/boundary/faces</DataItem>\n  </Topology>\n"
-      << "  <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << nn
-      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/nodes</DataItem>\n  </Geometry>\n"
-      << "  <Attribute Name=\"tag\" Center=\"Cell\">\n    <DataItem Dimensions=\"" << nb
-      << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5 << ":/boundary/tags</DataItem>\n  </Attribute>\n"
-      << "</Grid>\n</Domain>\n</Xdmf>\n";
-    DEL_REQUIRE(x.good(), "writing '" << xdmf_path << "' failed");
-  }
-  std::filesystem::rename(tmp, xdmf_path);
+  std::ostringstream x;
+  const auto nn = m.nodes.size(), nt = m.tets.size(), nb = top.boundary_faces.size();
+  x << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+    << "<Grid Name=\"volume\" GridType=\"Uniform\">\n"
+    << "  <Topology TopologyType=\"Tetrahedron\" NumberOfElements=\"" << nt << "\">\n"
+    << "    <DataItem Dimensions=\"" << nt << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
+    << ":/tets</DataItem>\n  </Topology>\n"
+    << "  <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << nn
+    << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/nodes</DataItem>\n  </Geometry>\n"
+    << "  <Attribute Name=\"min_dihedral_rad\" Center=\"Cell\">\n    <DataItem Dimensions=\"" << nt
+    << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
+    << ":/quality/cell_min_dihedral</DataItem>\n  </Attribute>\n"
+    << "  <Attribute Name=\"radius_ratio\" Center=\"Cell\">\n    <DataItem Dimensions=\"" << nt
+    << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
+    << ":/quality/cell_radius_ratio</DataItem>\n  </Attribute>\n</Grid>\n"
+    << "<Grid Name=\"boundary\" GridType=\"Uniform\">\n"
+    << "  <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << nb << "\">\n"
+    << "    <DataItem Dimensions=\"" << nb << " 3\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
+    << ":/boundary/faces</DataItem>\n  </Topology>\n"
+    << "  <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << nn
+    << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/nodes</DataItem>\n  </Geometry>\n"
+    << "  <Attribute Name=\"tag\" Center=\"Cell\">\n    <DataItem Dimensions=\"" << nb
+    << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5 << ":/boundary/tags</DataItem>\n  </Attribute>\n"
+    << "</Grid>\n</Domain>\n</Xdmf>\n";
+  io::write_text_atomically(xdmf_path, x.str());
 }
 
 }  // namespace del::advfront
