@@ -2,7 +2,7 @@
 # Installs the Debian packages the toolchain needs, when missing. As root it runs apt-get;
 # otherwise it prints the exact command to run and stops (exit 1). Idempotent: a machine that
 # has everything is left alone in well under a second.
-#   pipelines/install-deps.sh          build, test (gmsh included) and plot dependencies
+#   pipelines/install-deps.sh          build, test (gmsh, clang-format included) and plot dependencies
 #   pipelines/install-deps.sh --peers  also the meshers/solvers the benchmarks compare against
 set -euo pipefail
 
@@ -11,7 +11,8 @@ packages=(build-essential cmake pkg-config git
           libcgal-dev libhdf5-dev hdf5-tools libcli11-dev libboost-test-dev
           libtomlplusplus-dev nlohmann-json3-dev
           python3 python3-matplotlib python3-h5py time
-          gmsh)  # the default suite's import_gmsh test fills a surface with gmsh
+          gmsh            # the default suite's import_gmsh test fills a surface with gmsh
+          clang-format)   # the code_format test holds the C++ files to .clang-format
 peers=(python3-netgen tetgen calculix-ccx)
 [[ ${1:-} == --peers ]] && packages+=("${peers[@]}")
 

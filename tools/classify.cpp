@@ -19,24 +19,33 @@ int main(int argc, char** argv) {
   del::post::ClassifyRunOptions o;
   std::vector<std::string> inputs;
   auto& app = tool.app();
-  app.add_option("inputs", inputs, "history.h5, then optionally modal-ke.h5")->required()->expected(1, 2)->check(CLI::ExistingFile);
+  app.add_option("inputs", inputs, "history.h5, then optionally modal-ke.h5")
+      ->required()
+      ->expected(1, 2)
+      ->check(CLI::ExistingFile);
   app.add_option("-o,--output", o.output, "Verdict file (JSON)")->required();
   app.add_option("--window-cycles", o.classify.window_cycles, "Length of the analysed last window, in cycles")
-      ->capture_default_str()->check(CLI::Range(2.0, 1e6));
+      ->capture_default_str()
+      ->check(CLI::Range(2.0, 1e6));
   app.add_option("--confidence", o.classify.confidence, "Two-sided level of the growth intervals")
-      ->capture_default_str()->check(CLI::Range(0.5, 0.9999));
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 0.9999));
   app.add_option("--neutral-band", o.classify.neutral_per_cycle,
                  "Amplitude change per cycle (fraction) that still counts as constant")
-      ->capture_default_str()->check(CLI::Range(1e-6, 0.5));
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 0.5));
   app.add_option("--coupled-share", o.classify.coupled_share,
                  "Energy share both 1B and 1T must exceed to flag bending-torsion coupling")
-      ->capture_default_str()->check(CLI::Range(0.0, 0.5));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   app.add_option("--sdof-share", o.classify.sdof_share,
                  "Energy share of one mode that flags a single-degree-of-freedom response")
-      ->capture_default_str()->check(CLI::Range(0.5, 1.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 1.0));
   app.add_option("--period", o.classify.period,
                  "Cycle length in s (default: 1/first-bending frequency from the history, else measured)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
     o.history = inputs.at(0);
     if (inputs.size() > 1) o.modal_ke = inputs[1];

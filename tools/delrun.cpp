@@ -30,7 +30,8 @@ void draw_plots(const del::cli::DelrunCommandLine& cl, const del::delrun::Delrun
   const std::filesystem::path run(cl.run.run_dir);
   using Mode = del::delrun::Mode;
   if (!r.steady_flow.empty())
-    del::cli::plot("plot_cp.py", r.steady_flow, (std::filesystem::path(r.steady_flow).parent_path() / "cp.png").string(), log);
+    del::cli::plot("plot_cp.py", r.steady_flow,
+                   (std::filesystem::path(r.steady_flow).parent_path() / "cp.png").string(), log);
   if (r.mode == Mode::flow) del::cli::plot("plot_cp.py", r.flow_file, (run / "cp.png").string(), log);
   const bool response = r.mode == Mode::coupled ? !cl.no_plot && !r.rigid : r.mode == Mode::structure_only && cl.plot;
   if (response) del::cli::plot("plot_response.py", r.history, (run / "response.png").string(), log);
@@ -62,10 +63,12 @@ int main(int argc, char** argv) {
       "and external work (J) every step, the state every --state-every steps. SIGINT/SIGTERM stop at the\n"
       "end of a step with the history flushed (exit 4; no checkpoint/resume yet).",
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.08 --cycles 3 -o runs/M0.93-rho0.08/\n"
-      "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.2 --start-flow runs/M0.93-rho0.08/steady/flow.h5 -o runs/M0.93-rho0.2/\n"
+      "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.2 --start-flow runs/M0.93-rho0.08/steady/flow.h5 -o "
+      "runs/M0.93-rho0.2/\n"
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.08 --cycles 3 -o runs/M0.93-rho0.08/ --resume\n"
       "  delrun mesh.h5 wing.h5 --steady --mach 0.93 --density 0.08 -o runs/M0.93-steady/\n"
-      "  delrun mesh.h5 wing.h5 --restart runs/M0.93-steady/flow.h5 --duration 0.1 --mach 0.93 --density 0.08 -o runs/t/\n"
+      "  delrun mesh.h5 wing.h5 --restart runs/M0.93-steady/flow.h5 --duration 0.1 --mach 0.93 --density 0.08 -o "
+      "runs/t/\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/fx35-free/\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/fx35-1T/ --kick-mode 1T --kick-velocity 0.5 --cycles 20\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/tip/ --tip-load 20 --duration 0.5 --plot");

@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   app.add_option("inputs", inputs, "history.h5 and modes.h5")->required()->expected(2)->check(CLI::ExistingFile);
   app.add_option("-o,--output", o.output, "modal-ke.h5 to write")->required();
-  app.add_option("--modes", o.count, "Number of modes K (all in modes.h5 if fewer)")->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--modes", o.count, "Number of modes K (all in modes.h5 if fewer)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
     o.history = inputs.at(0);
     o.modes = inputs.at(1);

@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   app.add_option("wing", o.wing, "wing.h5 (schema del.wing/1) whose plate is analysed")->required();
   app.add_option("-o,--output", o.output, "modes.h5 to write (schema del.modes/1)")->required();
-  app.add_option("--count", o.count, "Number of modes K, lowest first (1)")->capture_default_str()->check(CLI::Range(1, 2000));
-  return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
-    (void)del::structure::run_modes(o, ctx.provenance, ctx.log);
-  });
+  app.add_option("--count", o.count, "Number of modes K, lowest first (1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 2000));
+  return tool.run(argc, argv,
+                  [&](const del::cli::Context& ctx) { (void)del::structure::run_modes(o, ctx.provenance, ctx.log); });
 }

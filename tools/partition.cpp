@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
   auto& app = tool.app();
   app.add_option("mesh", mesh_path, "mesh.h5 (del.mesh/1)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out_path, "Partition file to write (part-<N>x<L>.h5 by convention)")->required();
-  app.add_option("--parts", parts, "Number of slabs N = MPI ranks of the runs")->capture_default_str()->check(CLI::Range(1, 4096));
+  app.add_option("--parts", parts, "Number of slabs N = MPI ranks of the runs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4096));
   app.add_option("--ghost-layers", layers, "Ghost layers L (1 to 4)")->capture_default_str()->check(CLI::Range(1, 4));
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
     const del::io::InputFile mesh(mesh_path, del::io::schema::mesh);
@@ -36,8 +38,8 @@ int main(int argc, char** argv) {
     out.add_input("mesh", mesh);
     del::par::write_partition(out, p);
     out.commit();
-    ctx.log.result("partition: " + std::to_string(m.nodes.rows()) + " nodes, " + std::to_string(m.tets.rows()) + " tets into " +
-                   std::to_string(parts) + " slabs x " + std::to_string(layers) + " ghost layers (" +
+    ctx.log.result("partition: " + std::to_string(m.nodes.rows()) + " nodes, " + std::to_string(m.tets.rows()) +
+                   " tets into " + std::to_string(parts) + " slabs x " + std::to_string(layers) + " ghost layers (" +
                    std::to_string(timer.seconds()) + " s)");
     for (int r = 0; r < parts; ++r) {
       const auto& rp = p.ranks[static_cast<std::size_t>(r)];

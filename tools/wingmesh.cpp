@@ -55,8 +55,7 @@ int main(int argc, char** argv) {
   double plate_size = 0, edge_size = 0, max_size = 0;
   app.add_option("wing", input, "Wing definition file (TOML), e.g. data/wings/fx35-tdt.toml")->required();
   app.add_option("-o,--output", output, "Output file (HDF5, schema del.wing/1)")->required();
-  app.add_option("--resolution", opt.resolution,
-                 "Named mesh resolution of the wing file: tiny (tests), coarse, fine")
+  app.add_option("--resolution", opt.resolution, "Named mesh resolution of the wing file: tiny (tests), coarse, fine")
       ->check(CLI::IsMember({"tiny", "coarse", "fine"}))
       ->capture_default_str();
   app.add_option("--plate-size", plate_size, "Longest plate triangle edge, root chords (default: the resolution's)")
@@ -89,8 +88,8 @@ int main(int argc, char** argv) {
     std::istringstream summary(del::coupling::wing_summary(model));
     for (std::string line; std::getline(summary, line);) ctx.log.result(line);
     std::ostringstream os;
-    os << "wrote " << output << " and " << xdmf << (export_surface.empty() ? "" : " and " + export_surface)
-       << " in " << timer.seconds() << " s";
+    os << "wrote " << output << " and " << xdmf << (export_surface.empty() ? "" : " and " + export_surface) << " in "
+       << timer.seconds() << " s";
     ctx.log.result(os.str());
   });
 }

@@ -13,9 +13,9 @@ using Rows = Eigen::Matrix<double, Eigen::Dynamic, K, K == 1 ? Eigen::ColMajor :
 template <int K>
 using IndexRows = Eigen::Matrix<Index, Eigen::Dynamic, K, K == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
 
-using Points2 = Rows<2>;      ///< n x 2 coordinates
-using Points3 = Rows<3>;      ///< n x 3 coordinates
-using Tris = IndexRows<3>;    ///< n x 3 triangle connectivity
-using Tets = IndexRows<4>;    ///< n x 4 tetrahedron connectivity
+using Points2 = Rows<2>;    ///< n x 2 coordinates
+using Points3 = Rows<3>;    ///< n x 3 coordinates
+using Tris = IndexRows<3>;  ///< n x 3 triangle connectivity
+using Tets = IndexRows<4>;  ///< n x 4 tetrahedron connectivity
 
 }  // namespace del

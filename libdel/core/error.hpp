@@ -26,23 +26,23 @@ class Error : public std::runtime_error {
 };
 
 /// Throws a del::Error; `msg` is anything streamable, e.g. DEL_FAIL(bad_input, "node " << i).
-#define DEL_FAIL(kind, msg)                                              \
-  do {                                                                   \
-    std::ostringstream del_fail_os_;                                     \
-    del_fail_os_ << msg;                                                 \
-    throw ::del::Error(::del::Exit::kind, del_fail_os_.str());           \
+#define DEL_FAIL(kind, msg)                                    \
+  do {                                                         \
+    std::ostringstream del_fail_os_;                           \
+    del_fail_os_ << msg;                                       \
+    throw ::del::Error(::del::Exit::kind, del_fail_os_.str()); \
   } while (false)
 
 /// Always-on check of inputs, files and schemas: throws Exit::bad_input with the message.
-#define DEL_REQUIRE(cond, msg)                    \
-  do {                                            \
-    if (!(cond)) DEL_FAIL(bad_input, msg);        \
+#define DEL_REQUIRE(cond, msg)             \
+  do {                                     \
+    if (!(cond)) DEL_FAIL(bad_input, msg); \
   } while (false)
 
 /// Always-on check of a computed result: throws Exit::compute with the message.
-#define DEL_CHECK(cond, msg)                      \
-  do {                                            \
-    if (!(cond)) DEL_FAIL(compute, msg);          \
+#define DEL_CHECK(cond, msg)             \
+  do {                                   \
+    if (!(cond)) DEL_FAIL(compute, msg); \
   } while (false)
 
 }  // namespace del

@@ -16,8 +16,15 @@ void Log::result(const std::string& text) const { std::cout << text << '\n'; }
 void Log::error(const std::string& text) const { std::cerr << program_ << ": error: " << text << std::endl; }
 
 Progress::Progress(const Log& log, std::string what, double total, double start, double interval_s, double log_percent)
-    : log_(log), what_(std::move(what)), total_(total), start_(start), interval_s_(interval_s), log_percent_(log_percent),
-      terminal_(isatty(STDERR_FILENO) == 1), t0_(std::chrono::steady_clock::now()), last_(t0_) {
+    : log_(log),
+      what_(std::move(what)),
+      total_(total),
+      start_(start),
+      interval_s_(interval_s),
+      log_percent_(log_percent),
+      terminal_(isatty(STDERR_FILENO) == 1),
+      t0_(std::chrono::steady_clock::now()),
+      last_(t0_) {
   const double p0 = total_ > 0 ? 100.0 * start_ / total_ : 0.0;
   next_mark_ = (std::floor(p0 / log_percent_) + 1) * log_percent_;
 }
@@ -37,10 +44,14 @@ std::string Progress::line(double done, const std::string& detail) const {
     const double pct = total_ > 0 ? 100.0 * done / total_ : 0.0;
     const double left = rate > 0 ? (total_ - done) / rate : -1.0;
     char eta[48];
-    if (left < 0) std::snprintf(eta, sizeof eta, "time left unknown");
-    else if (left < 120) std::snprintf(eta, sizeof eta, "%.0f s left", left);
-    else if (left < 7200) std::snprintf(eta, sizeof eta, "%.1f min left", left / 60);
-    else std::snprintf(eta, sizeof eta, "%.1f h left", left / 3600);
+    if (left < 0)
+      std::snprintf(eta, sizeof eta, "time left unknown");
+    else if (left < 120)
+      std::snprintf(eta, sizeof eta, "%.0f s left", left);
+    else if (left < 7200)
+      std::snprintf(eta, sizeof eta, "%.1f min left", left / 60);
+    else
+      std::snprintf(eta, sizeof eta, "%.1f h left", left / 3600);
     std::snprintf(buf, sizeof buf, "%s: %5.1f %%, %s", what_.c_str(), pct, eta);
   }
   return detail.empty() ? std::string(buf) : std::string(buf) + "; " + detail;

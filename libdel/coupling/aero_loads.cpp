@@ -6,7 +6,8 @@
 
 namespace del::coupling {
 
-void pressure_jumps(const QuadratureHosts& q, const Tris& surface_tris, const std::vector<double>& p, Eigen::VectorXd& dp) {
+void pressure_jumps(const QuadratureHosts& q, const Tris& surface_tris, const std::vector<double>& p,
+                    Eigen::VectorXd& dp) {
   const auto n = static_cast<Index>(q.lower_tri.size());
   DEL_CHECK(q.upper_tri.size() == q.lower_tri.size() && q.lower_coords.rows() == n && q.upper_coords.rows() == n,
             "pressure jumps: quadrature hosts of inconsistent sizes");
@@ -23,8 +24,7 @@ void pressure_jumps(const QuadratureHosts& q, const Tris& surface_tris, const st
 }
 
 void aero_nodal_forces(const QuadratureHosts& q, const TriangleRule& rule, const Tris& surface_tris,
-                       const std::vector<double>& p, const Tris& plate_tris, const Points3& plate_x,
-                       Points3& forces) {
+                       const std::vector<double>& p, const Tris& plate_tris, const Points3& plate_x, Points3& forces) {
   constexpr int nk = TriangleRule::n_points;
   DEL_CHECK(q.points.rows() == nk * plate_tris.rows() && forces.rows() == plate_x.rows(),
             "aero loads: arrays of the wrong size");

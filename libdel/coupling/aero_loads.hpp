@@ -27,7 +27,7 @@ void pressure_jumps(const QuadratureHosts& q, const Tris& surface_tris, const st
 /// `surface_pressure`: one value per surface node (Pa); `surface_tris`: /surface/tris;
 /// `plate_x`: current plate node positions; `forces`: n_plate x 3, overwritten (N).
 void aero_nodal_forces(const QuadratureHosts& q, const TriangleRule& rule, const Tris& surface_tris,
-                       const std::vector<double>& surface_pressure, const Tris& plate_tris,
-                       const Points3& plate_x, Points3& forces);
+                       const std::vector<double>& surface_pressure, const Tris& plate_tris, const Points3& plate_x,
+                       Points3& forces);
 
 }  // namespace del::coupling

@@ -5,11 +5,11 @@ namespace {
 
 TriangleRule make_rule() {
   // Orbit generators (Dunavant 1985, Table I, degree 7).
-  const double a1 = 0.260345966079038, w1 = 0.175615257433204;    // (a1, a1, 1 - 2 a1), x3
-  const double a2 = 0.065130102902216, w2 = 0.053347235608839;    // (a2, a2, 1 - 2 a2), x3
-  const double b1 = 0.048690315425316, b2 = 0.312865496004875;    // (b1, b2, 1 - b1 - b2), x6
+  const double a1 = 0.260345966079038, w1 = 0.175615257433204;  // (a1, a1, 1 - 2 a1), x3
+  const double a2 = 0.065130102902216, w2 = 0.053347235608839;  // (a2, a2, 1 - 2 a2), x3
+  const double b1 = 0.048690315425316, b2 = 0.312865496004875;  // (b1, b2, 1 - b1 - b2), x6
   const double w3 = 0.077113760890257;
-  const double w0 = -0.149570044467670;                           // centroid, negative
+  const double w0 = -0.149570044467670;  // centroid, negative
   TriangleRule r{};
   int k = 0;
   auto add = [&](double l1, double l2, double w) {

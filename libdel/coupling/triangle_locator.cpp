@@ -49,7 +49,8 @@ TriangleLocator::TriangleLocator(const Points2& nodes, const Tris& tris) : nodes
     int i0, i1, j0, j1;
     range(t, i0, i1, j0, j1);
     for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) items_[static_cast<std::size_t>(count[static_cast<std::size_t>(j * nx_ + i)]++)] = t;
+      for (int i = i0; i <= i1; ++i)
+        items_[static_cast<std::size_t>(count[static_cast<std::size_t>(j * nx_ + i)]++)] = t;
   }
 }
 

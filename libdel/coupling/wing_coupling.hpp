@@ -23,7 +23,7 @@ struct SurfaceNodeHosts {
 
 struct QuadratureHosts {
   static constexpr int per_tri = TriangleRule::n_points;
-  Points2 points;              ///< (m * 13) x 2 planform positions, plate triangle t owns rows 13 t ..
+  Points2 points;                           ///< (m * 13) x 2 planform positions, plate triangle t owns rows 13 t ..
   std::vector<Index> upper_tri, lower_tri;  ///< m * 13 surface triangles
   Rows<3> upper_coords, lower_coords;       ///< (m * 13) x 3 area coordinates in those triangles
 };

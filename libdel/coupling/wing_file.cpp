@@ -50,8 +50,9 @@ void write_wing_file(const WingModel& m, const std::string& wing_text, const io:
   a.set_attr("thickness_ratio", af.thickness_ratio());
   a.set_attr("le_radius", af.le_radius());
   a.set_attr("tip_band", m.shape.tip_band());
-  a.set_attr("closure", std::string("tip band: half-thickness times sqrt(1 - ((y - (b/2 - w))/w)^2) "
-                                    "for y > b/2 - w, w = tip_band; trailing edge sharp (linear ramp from 80 % chord)"));
+  a.set_attr("closure",
+             std::string("tip band: half-thickness times sqrt(1 - ((y - (b/2 - w))/w)^2) "
+                         "for y > b/2 - w, w = tip_band; trailing edge sharp (linear ramp from 80 % chord)"));
   // The section as used (after the trailing-edge closure), cosine-spaced, fractions of chord.
   constexpr int n_sec = 201;
   std::vector<double> xs(n_sec), ys(n_sec);

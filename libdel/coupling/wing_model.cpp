@@ -17,14 +17,14 @@ geometry::Resolution resolved(const geometry::WingDefinition& d, const WingMeshO
   if (o.surface_edge_size) r.surface_edge_size = *o.surface_edge_size;
   if (o.surface_max_size) r.surface_max_size = *o.surface_max_size;
   DEL_REQUIRE(r.plate_size > 0 && r.surface_edge_size > 0 && r.surface_max_size > 0,
-              "mesh sizes must be > 0 root chords (plate " << r.plate_size << ", surface edge "
-                                                           << r.surface_edge_size << ", surface max "
-                                                           << r.surface_max_size << ")");
-  DEL_REQUIRE(r.surface_edge_size <= r.surface_max_size,
-              "surface edge size " << r.surface_edge_size << " must not exceed surface max size " << r.surface_max_size);
-  DEL_REQUIRE(r.surface_max_size <= r.plate_size,
-              "surface max size " << r.surface_max_size << " must not exceed plate size " << r.plate_size
-                                  << " (the flow surface is finer than the plate)");
+              "mesh sizes must be > 0 root chords (plate " << r.plate_size << ", surface edge " << r.surface_edge_size
+                                                           << ", surface max " << r.surface_max_size << ")");
+  DEL_REQUIRE(r.surface_edge_size <= r.surface_max_size, "surface edge size " << r.surface_edge_size
+                                                                              << " must not exceed surface max size "
+                                                                              << r.surface_max_size);
+  DEL_REQUIRE(r.surface_max_size <= r.plate_size, "surface max size " << r.surface_max_size
+                                                                      << " must not exceed plate size " << r.plate_size
+                                                                      << " (the flow surface is finer than the plate)");
   // Keep runs bounded: below these sizes the meshes grow past what any stage is built for.
   DEL_REQUIRE(r.plate_size >= 0.005 && r.surface_edge_size >= 0.001,
               "mesh sizes too small (plate >= 0.005, surface edge >= 0.001 root chords)");
@@ -57,11 +57,11 @@ WingModel build_wing_model(const geometry::WingDefinition& d, const WingMeshOpti
 
   // The invariants every consumer relies on.
   const auto& t = m.surface_topology;
-  DEL_CHECK(t.n_nonmanifold == 0 && t.n_inconsistent == 0 &&
-                t.n_boundary == static_cast<Index>(m.surface.root_loop.size()),
-            "wing surface is not closed apart from the root loop (" << t.n_nonmanifold << " non-manifold, "
-                                                                    << t.n_inconsistent << " flipped, "
-                                                                    << t.n_boundary << " boundary edges)");
+  DEL_CHECK(
+      t.n_nonmanifold == 0 && t.n_inconsistent == 0 && t.n_boundary == static_cast<Index>(m.surface.root_loop.size()),
+      "wing surface is not closed apart from the root loop (" << t.n_nonmanifold << " non-manifold, "
+                                                              << t.n_inconsistent << " flipped, " << t.n_boundary
+                                                              << " boundary edges)");
   DEL_CHECK(m.surface_volume > 0, "wing surface encloses volume " << m.surface_volume << " m^3: normals point inward");
   double plate_area = 0;
   for (Eigen::Index k = 0; k < m.plate.tris.rows(); ++k) {
@@ -87,9 +87,8 @@ std::string wing_summary(const WingModel& m) {
      << "planform: LE sweep " << p.le_sweep() * deg << " deg, TE sweep " << p.te_sweep() * deg << " deg, taper "
      << p.taper() << ", aspect ratio " << p.aspect_ratio() << "\n"
      << "plate: " << m.plate.nodes.rows() << " nodes, " << m.plate.tris.rows() << " triangles, "
-     << std::count(m.plate.clamped.begin(), m.plate.clamped.end(), 1) << " clamped; angles "
-     << m.plate_angles.min_deg << " to " << m.plate_angles.max_deg << " deg; thickness "
-     << m.definition.plate_thickness_m << " m\n"
+     << std::count(m.plate.clamped.begin(), m.plate.clamped.end(), 1) << " clamped; angles " << m.plate_angles.min_deg
+     << " to " << m.plate_angles.max_deg << " deg; thickness " << m.definition.plate_thickness_m << " m\n"
      << "surface: " << m.surface.nodes.rows() << " nodes, " << m.surface.tris.rows() << " triangles, root loop "
      << m.surface.root_loop.size() << " nodes; angles " << m.surface_angles.min_deg << " to "
      << m.surface_angles.max_deg << " deg\n"

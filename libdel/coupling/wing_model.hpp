@@ -15,11 +15,11 @@
 namespace del::coupling {
 
 struct WingMeshOptions {
-  std::string resolution = "coarse";       ///< a resolution the wing file defines
-  std::optional<double> plate_size;        ///< root chords; overrides the resolution's
-  std::optional<double> surface_edge_size; ///< root chords
-  std::optional<double> surface_max_size;  ///< root chords
-  std::string airfoil_dir;                 ///< folder of airfoil tables; "" = <wing dir>/../airfoils
+  std::string resolution = "coarse";        ///< a resolution the wing file defines
+  std::optional<double> plate_size;         ///< root chords; overrides the resolution's
+  std::optional<double> surface_edge_size;  ///< root chords
+  std::optional<double> surface_max_size;   ///< root chords
+  std::string airfoil_dir;                  ///< folder of airfoil tables; "" = <wing dir>/../airfoils
 };
 
 struct WingModel {

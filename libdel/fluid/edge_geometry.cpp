@@ -103,7 +103,8 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
 
   eta_norm.resize(static_cast<std::size_t>(n_e));
   for (Index e = 0; e < n_e; ++e)
-    eta_norm[static_cast<std::size_t>(e)] = std::sqrt(ep[3 * e] * ep[3 * e] + ep[3 * e + 1] * ep[3 * e + 1] + ep[3 * e + 2] * ep[3 * e + 2]);
+    eta_norm[static_cast<std::size_t>(e)] =
+        std::sqrt(ep[3 * e] * ep[3 * e] + ep[3 * e + 1] * ep[3 * e + 1] + ep[3 * e + 2] * ep[3 * e + 2]);
   finish_mass();
 
   group.resize(topo.group.size());
@@ -114,8 +115,8 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
     bg.node_normal.setZero(static_cast<Eigen::Index>(tg.node.size()), 3);
     for (Eigen::Index f = 0; f < tg.face.rows(); ++f) {
       const Eigen::Vector3d p0 = x.row(tg.face(f, 0));
-      const Eigen::Vector3d s = 0.5 * (Eigen::Vector3d(x.row(tg.face(f, 1))) - p0)
-                                          .cross(Eigen::Vector3d(x.row(tg.face(f, 2))) - p0);
+      const Eigen::Vector3d s =
+          0.5 * (Eigen::Vector3d(x.row(tg.face(f, 1))) - p0).cross(Eigen::Vector3d(x.row(tg.face(f, 2))) - p0);
       bg.area_normal.row(f) = s;
       for (int j = 0; j < 3; ++j) bg.node_normal.row(tg.face_local(f, j)) += s.transpose();
     }
@@ -124,7 +125,8 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
 }
 
 void EdgeGeometry::update_mass(const EdgeTopology& topo, const Points3& x) {
-  DEL_REQUIRE(x.rows() == topo.n_nodes, "positions have " << x.rows() << " rows for a mesh of " << topo.n_nodes << " nodes");
+  DEL_REQUIRE(x.rows() == topo.n_nodes,
+              "positions have " << x.rows() << " rows for a mesh of " << topo.n_nodes << " nodes");
   reset_mass(topo.n_edges(), topo.n_nodes);
   const double* xp = x.data();
   for (Index c = 0; c < topo.n_tets(); ++c) {

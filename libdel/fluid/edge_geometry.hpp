@@ -23,19 +23,19 @@ namespace del::fluid {
 
 /// Per boundary group: face area vectors and area-weighted unit nodal normals.
 struct BoundaryGeometry {
-  Points3 area_normal;   ///< n_faces x 3, outward, |S_f| = face area
-  Points3 node_normal;   ///< n_nodes_of_group x 3, unit; average of this group's faces only
+  Points3 area_normal;  ///< n_faces x 3, outward, |S_f| = face area
+  Points3 node_normal;  ///< n_nodes_of_group x 3, unit; average of this group's faces only
 };
 
 struct EdgeGeometry {
-  Points3 eta;                      ///< n_e x 3 edge coefficients (oriented edge(e,0) -> edge(e,1))
-  std::vector<double> eta_norm;     ///< n_e |eta| (the dissipation's spectral radius needs it)
-  std::vector<double> mass_edge;    ///< n_e consistent off-diagonal entries m_ik
-  std::vector<double> mass_diag;    ///< n consistent diagonal entries m_ii
-  std::vector<double> mass_lumped;  ///< n row sums (= dual volumes)
+  Points3 eta;                          ///< n_e x 3 edge coefficients (oriented edge(e,0) -> edge(e,1))
+  std::vector<double> eta_norm;         ///< n_e |eta| (the dissipation's spectral radius needs it)
+  std::vector<double> mass_edge;        ///< n_e consistent off-diagonal entries m_ik
+  std::vector<double> mass_diag;        ///< n consistent diagonal entries m_ii
+  std::vector<double> mass_lumped;      ///< n row sums (= dual volumes)
   std::vector<double> mass_lumped_inv;  ///< n 1 / mass_lumped
   std::vector<BoundaryGeometry> group;  ///< parallel to EdgeTopology::group
-  double volume = 0.0;              ///< total mesh volume
+  double volume = 0.0;                  ///< total mesh volume
 
   /// Recomputes everything for node positions x (n x 3). Allocates only on the first call for a
   /// topology; later calls reuse the arrays (the moving-mesh path calls this every stage).

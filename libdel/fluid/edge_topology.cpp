@@ -99,9 +99,9 @@ EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const Bound
   Tris oriented(n_f, 3);
   for (Index f = 0; f < n_f; ++f) {
     const auto it = faces.kind_of.find(faces.tag[static_cast<std::size_t>(f)]);
-    DEL_REQUIRE(it != faces.kind_of.end(),
-                "boundary face " << f << " has tag " << faces.tag[static_cast<std::size_t>(f)]
-                                 << " with no boundary kind assigned");
+    DEL_REQUIRE(it != faces.kind_of.end(), "boundary face " << f << " has tag "
+                                                            << faces.tag[static_cast<std::size_t>(f)]
+                                                            << " with no boundary kind assigned");
     const Index a = faces.tri(f, 0), b = faces.tri(f, 1), c = faces.tri(f, 2);
     const Triple key = sorted(a, b, c);
     const auto hit = std::lower_bound(tet_faces.begin(), tet_faces.end(), std::make_pair(key, Index{-1}));
@@ -127,8 +127,8 @@ EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const Bound
     g.face_local.resize(g.face.rows(), 3);
     for (Eigen::Index i = 0; i < g.face.rows(); ++i)
       for (int j = 0; j < 3; ++j)
-        g.face_local(i, j) = static_cast<Index>(
-            std::lower_bound(g.node.begin(), g.node.end(), g.face(i, j)) - g.node.begin());
+        g.face_local(i, j) =
+            static_cast<Index>(std::lower_bound(g.node.begin(), g.node.end(), g.face(i, j)) - g.node.begin());
     t.group.push_back(std::move(g));
   }
   return t;

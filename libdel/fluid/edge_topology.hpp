@@ -21,17 +21,17 @@ inline constexpr int n_boundary_kinds = 4;
 
 /// Boundary triangles with an integer tag each (as in mesh.h5) and the kind of every tag.
 struct BoundaryFaces {
-  Tris tri;                              ///< n_f x 3 node indices (any orientation)
-  std::vector<int> tag;                  ///< n_f tags
-  std::map<int, BoundaryKind> kind_of;   ///< every tag present must be mapped
+  Tris tri;                             ///< n_f x 3 node indices (any orientation)
+  std::vector<int> tag;                 ///< n_f tags
+  std::map<int, BoundaryKind> kind_of;  ///< every tag present must be mapped
 };
 
 /// Faces of one boundary kind, and the nodes they touch.
 struct BoundaryGroup {
   BoundaryKind kind = BoundaryKind::slip_wall;
-  Tris face;                  ///< n x 3 global nodes, ordered so the right-hand normal points out
-  Tris face_local;            ///< the same faces as indices into `node`
-  std::vector<Index> node;    ///< unique nodes of these faces, ascending
+  Tris face;                ///< n x 3 global nodes, ordered so the right-hand normal points out
+  Tris face_local;          ///< the same faces as indices into `node`
+  std::vector<Index> node;  ///< unique nodes of these faces, ascending
 };
 
 struct EdgeTopology {
@@ -39,9 +39,9 @@ struct EdgeTopology {
   /// Nodes 0..n_owned-1 are owned by this rank, the rest are ghosts (docs/architecture.md: owned
   /// first, ghosts appended). Serial: n_owned = n_nodes. Norms and reductions count owned only.
   Index n_owned = 0;
-  IndexRows<2> edge;          ///< n_e x 2, edge(e,0) < edge(e,1), sorted
-  Tets tet;                   ///< n_t x 4 cells (positively oriented: det[x1-x0,x2-x0,x3-x0] > 0)
-  IndexRows<6> tet_edge;      ///< edges of local pairs (0,1),(0,2),(0,3),(1,2),(1,3),(2,3)
+  IndexRows<2> edge;                 ///< n_e x 2, edge(e,0) < edge(e,1), sorted
+  Tets tet;                          ///< n_t x 4 cells (positively oriented: det[x1-x0,x2-x0,x3-x0] > 0)
+  IndexRows<6> tet_edge;             ///< edges of local pairs (0,1),(0,2),(0,3),(1,2),(1,3),(2,3)
   std::vector<BoundaryGroup> group;  ///< one per kind present, in BoundaryKind order
 
   [[nodiscard]] Index n_edges() const { return static_cast<Index>(edge.rows()); }
@@ -56,7 +56,6 @@ inline constexpr int tet_edge_pair[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 
 /// Builds the edge topology. Tets with negative orientation (in `x`) are reordered; faces are
 /// oriented away from the tet that owns them. Refuses (exit 3) faces that are not tet faces,
 /// unmapped tags, out-of-range node indices and degenerate tets.
-[[nodiscard]] EdgeTopology build_edge_topology(const Points3& x, const Tets& tets,
-                                               const BoundaryFaces& faces);
+[[nodiscard]] EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const BoundaryFaces& faces);
 
 }  // namespace del::fluid

@@ -24,8 +24,8 @@ struct Primitive {
 };
 
 /// Boundary state for interior state `in`, free stream `inf` and outward unit normal `n`.
-[[nodiscard]] inline Primitive far_field_state(const Primitive& in, const Primitive& inf,
-                                               const double* n, double gamma) {
+[[nodiscard]] inline Primitive far_field_state(const Primitive& in, const Primitive& inf, const double* n,
+                                               double gamma) {
   const double gm1 = gamma - 1.0;
   const double a_in = std::sqrt(gamma * in.p / in.rho);
   const double a_inf = std::sqrt(gamma * inf.p / inf.rho);

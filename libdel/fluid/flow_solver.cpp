@@ -42,8 +42,8 @@ void FlowSolver::set_mesh(const Points3& x) {
 }
 
 void FlowSolver::set_mesh(const Points3& x, const Points3& mesh_velocity) {
-  DEL_CHECK(mesh_velocity.rows() == x.rows(), "internal error: mesh velocity has " << mesh_velocity.rows()
-                                                                << " rows for " << x.rows() << " nodes");
+  DEL_CHECK(mesh_velocity.rows() == x.rows(),
+            "internal error: mesh velocity has " << mesh_velocity.rows() << " rows for " << x.rows() << " nodes");
   x_ = x;
   u_mesh_ = mesh_velocity;
   moving_ = true;
@@ -61,8 +61,8 @@ void FlowSolver::set_step_mesh(const Points3& x_mid, const Points3& mesh_velocit
   DEL_CHECK(moving_ && !mass_n_.mass_lumped.empty(),
             "internal error: FlowSolver: set_step_mesh needs the start mesh set with set_mesh(x, u) first");
   DEL_CHECK(x_mid.rows() == topo_.n_nodes && mesh_velocity.rows() == topo_.n_nodes && x_end.rows() == topo_.n_nodes,
-            "internal error: step mesh arrays have " << x_mid.rows() << ", " << mesh_velocity.rows() << ", " << x_end.rows()
-                                                     << " rows for " << topo_.n_nodes << " nodes");
+            "internal error: step mesh arrays have " << x_mid.rows() << ", " << mesh_velocity.rows() << ", "
+                                                     << x_end.rows() << " rows for " << topo_.n_nodes << " nodes");
   x_ = x_mid;
   u_mesh_ = mesh_velocity;
   refresh_geometry();
@@ -87,9 +87,9 @@ void FlowSolver::update_primitives(State& w) {
   halo_.exchange(field(w));
   const Index bad = compute_primitives(w, opt_.gamma, prim_);
   if (bad >= 0)
-    DEL_FAIL(compute, "non-physical flow state at node " << bad << " (x = " << x_(bad, 0) << ", " << x_(bad, 1)
-                                                         << ", " << x_(bad, 2) << "): rho = " << w(0, bad)
-                                                         << ", p = " << prim_[static_cast<std::size_t>(n_prim * bad + 3)]);
+    DEL_FAIL(compute, "non-physical flow state at node "
+                          << bad << " (x = " << x_(bad, 0) << ", " << x_(bad, 1) << ", " << x_(bad, 2)
+                          << "): rho = " << w(0, bad) << ", p = " << prim_[static_cast<std::size_t>(n_prim * bad + 3)]);
 }
 
 double FlowSolver::stable_time_step(State& w) {
@@ -138,7 +138,8 @@ void FlowSolver::stage_residual(int k, State& w) {
     Scope t(timings.boundary);
     boundary_flux(topo_, geom_, w, prim_, um, free_stream_, opt_.gamma, far_state_, r_);
   }
-  DEL_CHECK(d_.cols() == r_.cols(), "internal error: Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
+  DEL_CHECK(d_.cols() == r_.cols(),
+            "internal error: Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
   r_ -= d_;
   if (k == 1) {
     double acc[2] = {0.0, static_cast<double>(topo_.n_owned)};

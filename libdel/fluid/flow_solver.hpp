@@ -33,7 +33,9 @@ inline constexpr std::array<double, 5> rk_alpha = {1.0 / 4.0, 1.0 / 6.0, 3.0 / 8
 struct FlowTimings {
   double primitives = 0, flux = 0, dissipation = 0, boundary = 0, mass = 0, geometry = 0, time_step = 0;
   long stages = 0;
-  [[nodiscard]] double total() const { return primitives + flux + dissipation + boundary + mass + geometry + time_step; }
+  [[nodiscard]] double total() const {
+    return primitives + flux + dissipation + boundary + mass + geometry + time_step;
+  }
 };
 
 /// A prescribed mesh motion: fills positions x and velocities u (n x 3) at time t.
@@ -41,8 +43,8 @@ using MeshMotion = std::function<void(double t, Points3& x, Points3& u)>;
 
 class FlowSolver {
  public:
-  FlowSolver(EdgeTopology topo, const FreeStream& free_stream, const FlowOptions& options,
-             par::HaloExchange& halo, par::Reduction& reduce);
+  FlowSolver(EdgeTopology topo, const FreeStream& free_stream, const FlowOptions& options, par::HaloExchange& halo,
+             par::Reduction& reduce);
 
   /// Fixed mesh at positions x (mesh velocity zero).
   void set_mesh(const Points3& x);
@@ -127,7 +129,7 @@ class FlowSolver {
   Points3 x_, u_mesh_;
   bool moving_ = false;
   bool mesh_set_ = false;
-  bool per_step_ = false;   ///< set_step_mesh called for the current step
+  bool per_step_ = false;                  ///< set_step_mesh called for the current step
   EdgeGeometry mass_n_, mass_e_, mass_k_;  ///< per-step mode: masses at x[n], x_end, stage k
 
   State w0_, mw0_, dmw0_, r_, d_, lap_, dw_, rhs_, tmp_;

@@ -26,8 +26,8 @@ struct FreeStream {
 }
 
 /// Conserved variables of a primitive state.
-[[nodiscard]] inline Eigen::Matrix<double, 5, 1> conserved(double rho, const Eigen::Vector3d& u,
-                                                           double p, double gamma) {
+[[nodiscard]] inline Eigen::Matrix<double, 5, 1> conserved(double rho, const Eigen::Vector3d& u, double p,
+                                                           double gamma) {
   Eigen::Matrix<double, 5, 1> w;
   w << rho, rho * u.x(), rho * u.y(), rho * u.z(), p / (gamma - 1.0) + 0.5 * rho * u.squaredNorm();
   return w;

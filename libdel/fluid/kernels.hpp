@@ -19,31 +19,29 @@ inline constexpr int n_prim = 5;  ///< u1, u2, u3, p, a
 [[nodiscard]] Index compute_primitives(const State& w, double gamma, std::vector<double>& prim);
 
 /// Q = sum over edges eta_ik . (F_i + F_k)/2 with the ALE flux F = F(W) - U W (overwrites q).
-void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
-               const std::vector<double>& prim, const double* mesh_velocity, State& q);
+void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+               const double* mesh_velocity, State& q);
 
 /// Adds the exact Galerkin boundary closure S_f . [(2 F_i - F_j - F_l)/24 + (2 G_i + G_j + G_l)/12]
 /// of every boundary group to q (F interior, G boundary flux; docs/flow-method.md). G by kind:
 /// walls carry only pressure (plus the pressure work p U.n on a moving wall), the far field the
 /// flux of the Riemann-invariant state, the extrapolated outlet the interior flux (G = F).
 /// `far_state` is per-group workspace.
-void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
-                   const std::vector<double>& prim, const double* mesh_velocity,
-                   const Primitive& free_stream, double gamma,
+void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+                   const double* mesh_velocity, const Primitive& free_stream, double gamma,
                    std::vector<std::vector<Primitive>>& far_state, State& q);
 
 /// First dissipation pass: undivided Laplacian L_i = sum_k (W_k - W_i) and the pressure sensor
 /// nu_i = |sum_k (p_k - p_i)| / sum_k (p_k + p_i) (overwrites lap and sensor).
-void dissipation_laplacian(const EdgeTopology& topo, const State& w, const std::vector<double>& prim,
-                           State& lap, std::vector<double>& sensor, std::vector<double>& sensor_den);
+void dissipation_laplacian(const EdgeTopology& topo, const State& w, const std::vector<double>& prim, State& lap,
+                           std::vector<double>& sensor, std::vector<double>& sensor_den);
 
 /// Second pass: D_i = sum_k lambda_ik [eps2 (W_k - W_i) - eps4 (L_k - L_i)],
 /// lambda_ik = |(u - U)_avg . eta_ik| + a_avg |eta_ik|, eps2 = k2 (nu_i + nu_k)/2 (or
 /// k2 max(nu_i, nu_k) with `sensor_max`), eps4 = max(0, k4 - eps2) (overwrites d).
 void dissipation_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
                       const std::vector<double>& prim, const double* mesh_velocity, const State& lap,
-                      const std::vector<double>& sensor, double k2, double k4, State& d,
-                      bool sensor_max = false);
+                      const std::vector<double>& sensor, double k2, double k4, State& d, bool sensor_max = false);
 
 /// y = M x with the consistent mass (overwrites y).
 void mass_product(const EdgeTopology& topo, const EdgeGeometry& geom, const State& x, State& y);

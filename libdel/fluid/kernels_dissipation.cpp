@@ -6,8 +6,8 @@
 
 namespace del::fluid {
 
-void dissipation_laplacian(const EdgeTopology& topo, const State& w, const std::vector<double>& prim,
-                           State& lap, std::vector<double>& sensor, std::vector<double>& sensor_den) {
+void dissipation_laplacian(const EdgeTopology& topo, const State& w, const std::vector<double>& prim, State& lap,
+                           std::vector<double>& sensor, std::vector<double>& sensor_den) {
   const Index n = static_cast<Index>(w.cols());
   lap.setZero(n_vars, n);
   sensor.assign(static_cast<std::size_t>(n), 0.0);
@@ -37,9 +37,8 @@ void dissipation_laplacian(const EdgeTopology& topo, const State& w, const std::
 namespace {
 
 template <bool moving, bool sensor_max>
-void dissipation_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const double* wp,
-                      const double* pp, const double* up, const double* lp, const double* nu,
-                      double k2, double k4, double* dp) {
+void dissipation_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const double* wp, const double* pp,
+                      const double* up, const double* lp, const double* nu, double k2, double k4, double* dp) {
   const Index* ep = topo.edge.data();
   const double* eta = geom.eta.data();
   const double* en = geom.eta_norm.data();

@@ -33,8 +33,8 @@ Index compute_primitives(const State& w, double gamma, std::vector<double>& prim
 namespace {
 
 template <bool moving>
-void edge_flux_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const double* wp,
-                    const double* pp, const double* up, double* qp) {
+void edge_flux_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const double* wp, const double* pp,
+                    const double* up, double* qp) {
   const Index n_e = topo.n_edges();
   const Index* ep = topo.edge.data();
   const double* eta = geom.eta.data();
@@ -81,8 +81,8 @@ inline void state_flux(double rho, const double* u, double p, const double* s, d
 
 }  // namespace
 
-void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
-               const std::vector<double>& prim, const double* mesh_velocity, State& q) {
+void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+               const double* mesh_velocity, State& q) {
   q.setZero(n_vars, w.cols());
   if (mesh_velocity)
     edge_flux_impl<true>(topo, geom, w.data(), prim.data(), mesh_velocity, q.data());
@@ -90,9 +90,8 @@ void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& 
     edge_flux_impl<false>(topo, geom, w.data(), prim.data(), nullptr, q.data());
 }
 
-void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
-                   const std::vector<double>& prim, const double* mesh_velocity,
-                   const Primitive& free_stream, double gamma,
+void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+                   const double* mesh_velocity, const Primitive& free_stream, double gamma,
                    std::vector<std::vector<Primitive>>& far_state, State& q) {
   far_state.resize(topo.group.size());
   const double* wp = w.data();
@@ -134,7 +133,8 @@ void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const Sta
           const Primitive& b = fs[static_cast<std::size_t>(g.face_local(f, j))];
           state_flux(b.rho, b.u, b.p, s, us_mesh, gf[j]);
           const double us = b.u[0] * s[0] + b.u[1] * s[1] + b.u[2] * s[2];
-          const double rho_e = b.p / (gamma - 1.0) + 0.5 * b.rho * (b.u[0] * b.u[0] + b.u[1] * b.u[1] + b.u[2] * b.u[2]);
+          const double rho_e =
+              b.p / (gamma - 1.0) + 0.5 * b.rho * (b.u[0] * b.u[0] + b.u[1] * b.u[1] + b.u[2] * b.u[2]);
           gf[j][4] = rho_e * (us - us_mesh) + b.p * us;
         }
         if (g.kind != BoundaryKind::extrapolate) {

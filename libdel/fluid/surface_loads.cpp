@@ -5,9 +5,8 @@
 
 namespace del::fluid {
 
-PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x,
-                           const State& w, double gamma, BoundaryKind kind, double p_ref,
-                           const Eigen::Vector3d& moment_ref) {
+PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x, const State& w, double gamma, BoundaryKind kind,
+                           double p_ref, const Eigen::Vector3d& moment_ref) {
   PressureLoad load;
   for (std::size_t g = 0; g < topo.group.size(); ++g) {
     if (topo.group[g].kind != kind) continue;

@@ -18,8 +18,7 @@ struct PressureLoad {
 };
 
 /// Integrated (p - p_ref) over the faces of `kind`; zero load when no face has that kind.
-[[nodiscard]] PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x,
-                                         const State& w, double gamma, BoundaryKind kind, double p_ref,
-                                         const Eigen::Vector3d& moment_ref);
+[[nodiscard]] PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x, const State& w, double gamma,
+                                         BoundaryKind kind, double p_ref, const Eigen::Vector3d& moment_ref);
 
 }  // namespace del::fluid

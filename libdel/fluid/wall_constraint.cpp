@@ -98,7 +98,8 @@ void WallConstraint::update(const EdgeTopology& topo, const EdgeGeometry& geom, 
     for (int q = 0; q < count; ++q) p -= es.eigenvectors().col(2 - q) * es.eigenvectors().col(2 - q).transpose();
     n_normals[a] = count;
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) projector[9 * a + 3 * static_cast<std::size_t>(r) + static_cast<std::size_t>(c)] = p(r, c);
+      for (int c = 0; c < 3; ++c)
+        projector[9 * a + 3 * static_cast<std::size_t>(r) + static_cast<std::size_t>(c)] = p(r, c);
   }
 }
 

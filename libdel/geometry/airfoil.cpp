@@ -118,18 +118,20 @@ AirfoilName parse_airfoil_name(const std::string& name, const std::string& field
   static const std::regex form("naca64a0(0[1-9]|1[0-5])");  // const, not mutable state
   std::smatch m;
   DEL_REQUIRE(std::regex_match(name, m, form),
-              where << (where.empty() ? "" : ": ") << "'" << field << "' = '" << name << "' is not a known airfoil; known: naca64a001 to "
-                  "naca64a015 (NACA 64A thickness forms scaled from the 64A010 table), e.g. naca64a003"
-                  << did_you_mean(name, {"naca64a003", "naca64a010"}));
+              where << (where.empty() ? "" : ": ") << "'" << field << "' = '" << name
+                    << "' is not a known airfoil; known: naca64a001 to "
+                       "naca64a015 (NACA 64A thickness forms scaled from the 64A010 table), e.g. naca64a003"
+                    << did_you_mean(name, {"naca64a003", "naca64a010"}));
   return {"naca64a010.toml", std::stoi(m[1].str()) / 100.0};
 }
 
 Airfoil load_airfoil(const std::string& name, const std::string& airfoil_dir, const std::string& field) {
   const AirfoilName n = parse_airfoil_name(name, field);
   const std::string path = (std::filesystem::path(airfoil_dir) / n.table_file).string();
-  DEL_REQUIRE(std::filesystem::is_regular_file(path),
-              "airfoil '" << name << "' needs the table " << path << ", which does not exist "
-                          "(give the folder of the airfoil tables with --airfoils)");
+  DEL_REQUIRE(std::filesystem::is_regular_file(path), "airfoil '"
+                                                          << name << "' needs the table " << path
+                                                          << ", which does not exist "
+                                                             "(give the folder of the airfoil tables with --airfoils)");
   return Airfoil(AirfoilTable::read(path), n.thickness_ratio, name);
 }
 

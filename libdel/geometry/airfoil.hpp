@@ -18,11 +18,11 @@ namespace del::geometry {
 
 /// A thickness form as shipped in data/airfoils/<name>.toml (fractions of chord).
 struct AirfoilTable {
-  std::string name;               ///< e.g. "naca64a010"
-  std::string path;               ///< the file it came from
-  double thickness_ratio = 0;     ///< t/c of the tabulated section (0.10 for the 64A010)
-  double le_radius = 0;           ///< leading-edge radius / c
-  std::vector<double> x, y;       ///< half-thickness ordinates, x from 0 to 1, y(0) = 0
+  std::string name;            ///< e.g. "naca64a010"
+  std::string path;            ///< the file it came from
+  double thickness_ratio = 0;  ///< t/c of the tabulated section (0.10 for the 64A010)
+  double le_radius = 0;        ///< leading-edge radius / c
+  std::vector<double> x, y;    ///< half-thickness ordinates, x from 0 to 1, y(0) = 0
 
   /// Reads and checks a table file; every fault is Exit::bad_input naming the file and key.
   static AirfoilTable read(const std::string& path);

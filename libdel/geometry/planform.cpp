@@ -13,9 +13,9 @@ Planform::Planform(double root_chord, double semispan, double le_sweep_rad, doub
   DEL_REQUIRE(std::isfinite(semispan) && semispan > 0, "planform: semispan " << semispan << " must be > 0");
   DEL_REQUIRE(std::isfinite(taper) && taper > 0,
               "planform: taper " << taper << " must be > 0 (the trailing edge would cross the leading edge)");
-  DEL_REQUIRE(std::isfinite(le_sweep_rad) && std::abs(le_sweep_rad) < 80 * std::numbers::pi / 180,
-              "planform: leading-edge sweep " << le_sweep_rad * 180 / std::numbers::pi
-                                              << " deg must lie within (-80, 80) deg");
+  DEL_REQUIRE(
+      std::isfinite(le_sweep_rad) && std::abs(le_sweep_rad) < 80 * std::numbers::pi / 180,
+      "planform: leading-edge sweep " << le_sweep_rad * 180 / std::numbers::pi << " deg must lie within (-80, 80) deg");
 }
 
 double Planform::te_sweep() const {
@@ -28,13 +28,9 @@ double Planform::aspect_ratio() const { return 4 * semispan_ / (root_chord_ * (1
 
 double Planform::leading_edge_x(double y) const { return y * std::tan(le_sweep_); }
 
-double Planform::chord(double y) const {
-  return root_chord_ * (1 - (1 - taper_) * y / semispan_);
-}
+double Planform::chord(double y) const { return root_chord_ * (1 - (1 - taper_) * y / semispan_); }
 
-double Planform::chord_fraction(double x, double y) const {
-  return (x - leading_edge_x(y)) / chord(y);
-}
+double Planform::chord_fraction(double x, double y) const { return (x - leading_edge_x(y)) / chord(y); }
 
 std::array<Point2, 4> Planform::corners_ccw() const {
   const double xt = leading_edge_x(semispan_);

@@ -29,12 +29,11 @@ Resolution read_resolution(io::TomlReader& r, const std::string& name) {
   res.surface_max_size = r.number(k + "surface_max_size", io::Range::positive("root chords"));
   res.surface_growth = r.number(k + "surface_growth", io::Range{0.05, 1.0, false, false, "1"}, 0.3);
   DEL_REQUIRE(res.surface_edge_size <= res.surface_max_size,
-              r.name() << ": '" << k << "surface_edge_size' = " << res.surface_edge_size
-                       << " must not exceed '" << k << "surface_max_size' = " << res.surface_max_size);
+              r.name() << ": '" << k << "surface_edge_size' = " << res.surface_edge_size << " must not exceed '" << k
+                       << "surface_max_size' = " << res.surface_max_size);
   DEL_REQUIRE(res.surface_max_size <= res.plate_size,
-              r.name() << ": '" << k << "surface_max_size' = " << res.surface_max_size
-                       << " must not exceed '" << k << "plate_size' = " << res.plate_size
-                       << " (the flow surface is finer than the plate)");
+              r.name() << ": '" << k << "surface_max_size' = " << res.surface_max_size << " must not exceed '" << k
+                       << "plate_size' = " << res.plate_size << " (the flow surface is finer than the plate)");
   return res;
 }
 
@@ -53,8 +52,8 @@ const Resolution& WingDefinition::resolution(const std::string& name) const {
       os << (known.empty() ? "" : ", ") << n;
       known.push_back(n);
     }
-    DEL_FAIL(bad_input, "resolution '" << name << "' is not defined in " << path << " (it defines: " << os.str()
-                                       << ")" << did_you_mean(name, known));
+    DEL_FAIL(bad_input, "resolution '" << name << "' is not defined in " << path << " (it defines: " << os.str() << ")"
+                                       << did_you_mean(name, known));
   }
   return it->second;
 }
@@ -78,15 +77,17 @@ WingDefinition read_wing_definition(const std::string& path) {
     const double te = r.number("planform.te_sweep_deg", io::Range{-80, 80, true, true, "deg"});
     const double implied = taper_from_te_sweep(w.semispan, w.le_sweep_deg, te);
     if (!has_taper) {
-      DEL_REQUIRE(implied > 0, path << ": 'planform.te_sweep_deg' = " << te << " makes the trailing edge cross "
-                                       "the leading edge before the tip (implied taper " << implied << " <= 0)");
+      DEL_REQUIRE(implied > 0, path << ": 'planform.te_sweep_deg' = " << te
+                                    << " makes the trailing edge cross "
+                                       "the leading edge before the tip (implied taper "
+                                    << implied << " <= 0)");
       w.taper = implied;
     } else {
       // Given both: the TE sweep is a check of the taper (docs/wings.md); docs/wings.md rounds it to 0.1 deg.
       const double derived = std::atan(std::tan(w.le_sweep_deg * deg) + (w.taper - 1) / w.semispan) / deg;
       DEL_REQUIRE(std::abs(derived - te) <= 0.5,
-                  path << ": 'planform.te_sweep_deg' = " << te << " disagrees with the trailing-edge sweep "
-                       << derived << " deg that semispan, le_sweep_deg and taper give (tolerance 0.5 deg)");
+                  path << ": 'planform.te_sweep_deg' = " << te << " disagrees with the trailing-edge sweep " << derived
+                       << " deg that semispan, le_sweep_deg and taper give (tolerance 0.5 deg)");
     }
   }
   if (r.has("planform.aspect_ratio")) {
@@ -94,9 +95,8 @@ WingDefinition read_wing_definition(const std::string& path) {
     // (F-Wing 3.457 against 3.4617 from its taper), hence 0.5 %.
     const double a = r.number("planform.aspect_ratio", io::Range::positive("1"));
     const double derived = 4 * w.semispan / (1 + w.taper);
-    DEL_REQUIRE(std::abs(derived - a) <= 0.005 * a,
-                path << ": 'planform.aspect_ratio' = " << a << " disagrees with " << derived
-                     << " from semispan and taper (tolerance 0.5 %)");
+    DEL_REQUIRE(std::abs(derived - a) <= 0.005 * a, path << ": 'planform.aspect_ratio' = " << a << " disagrees with "
+                                                         << derived << " from semispan and taper (tolerance 0.5 %)");
   }
 
   w.airfoil = r.string("airfoil.name");
@@ -104,9 +104,9 @@ WingDefinition read_wing_definition(const std::string& path) {
   w.tip_band = r.number("airfoil.tip_band", io::Range{0, 0.25 * w.semispan, true, false, "root chords"}, 0.02);
 
   w.plate_thickness_m = r.number("plate.thickness_m", io::Range::positive("m"));
-  DEL_REQUIRE(w.plate_thickness_m < 0.1 * w.root_chord_m,
-              path << ": 'plate.thickness_m' = " << w.plate_thickness_m << " m is not a thin plate for a root chord of "
-                   << w.root_chord_m << " m (expected < 10 % of it)");
+  DEL_REQUIRE(w.plate_thickness_m < 0.1 * w.root_chord_m, path << ": 'plate.thickness_m' = " << w.plate_thickness_m
+                                                               << " m is not a thin plate for a root chord of "
+                                                               << w.root_chord_m << " m (expected < 10 % of it)");
   w.material.youngs_modulus = r.number("material.youngs_modulus_pa", io::Range::positive("Pa"), 71e9);
   w.material.poisson_ratio = r.number("material.poisson_ratio", io::Range{0, 0.5, false, true, "1"}, 0.30);
   w.material.density = r.number("material.density_kg_m3", io::Range::positive("kg/m^3"), 2700.0);

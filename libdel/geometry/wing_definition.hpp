@@ -26,15 +26,15 @@ struct Resolution {
 };
 
 struct WingDefinition {
-  std::string path;         ///< the file read
-  std::string name;         ///< e.g. "fx35-tdt"
+  std::string path;  ///< the file read
+  std::string name;  ///< e.g. "fx35-tdt"
   std::string description;
   double root_chord_m = 1.0;
-  double semispan = 0;      ///< root chords
+  double semispan = 0;  ///< root chords
   double le_sweep_deg = 0;
   double taper = 0;
-  std::string airfoil;      ///< e.g. "naca64a003"
-  double tip_band = 0;      ///< root chords
+  std::string airfoil;  ///< e.g. "naca64a003"
+  double tip_band = 0;  ///< root chords
   double plate_thickness_m = 0;
   Material material;
   std::map<std::string, Resolution> resolutions;  ///< by name: tiny, coarse, fine

@@ -55,16 +55,14 @@ std::string join(const std::string& where, const std::string& name) {
 }
 
 Id open_attr(const Group& g, const std::string& name) {
-  DEL_REQUIRE(H5Aexists(g.id(), name.c_str()) > 0,
-              g.where() << ": attribute '" << name << "' is missing");
+  DEL_REQUIRE(H5Aexists(g.id(), name.c_str()) > 0, g.where() << ": attribute '" << name << "' is missing");
   return Id(H5Aopen(g.id(), name.c_str(), H5P_DEFAULT), H5Aclose);
 }
 
 void write_attr(const Group& g, const std::string& name, hid_t type, hid_t space, const void* data) {
   if (H5Aexists(g.id(), name.c_str()) > 0) H5Adelete(g.id(), name.c_str());
   Id a(H5Acreate2(g.id(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  DEL_CHECK(a.valid() && H5Awrite(a.get(), type, data) >= 0,
-            g.where() << ": cannot write attribute '" << name << "'");
+  DEL_CHECK(a.valid() && H5Awrite(a.get(), type, data) >= 0, g.where() << ": cannot write attribute '" << name << "'");
 }
 
 }  // namespace
@@ -107,8 +105,7 @@ template <Scalar T>
 void Group::write(const std::string& name, std::span<const T> data, const Dims& dims) const {
   std::uint64_t n = 1;
   for (auto d : dims) n *= d;
-  DEL_CHECK(n == data.size(), join(where_, name) << ": " << data.size() << " values for shape "
-                                                 << shape_str(dims));
+  DEL_CHECK(n == data.size(), join(where_, name) << ": " << data.size() << " values for shape " << shape_str(dims));
   std::vector<hsize_t> hd(dims.begin(), dims.end());
   Id space(H5Screate_simple(static_cast<int>(hd.size()), hd.data(), nullptr), H5Sclose);
   // Large datasets are chunked and compressed losslessly; small ones stay contiguous.
@@ -121,9 +118,7 @@ void Group::write(const std::string& name, std::span<const T> data, const Dims& 
     H5Pset_shuffle(plist.get());
     H5Pset_deflate(plist.get(), 4);
   }
-  Id d(H5Dcreate2(id(), name.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, plist.get(),
-                  H5P_DEFAULT),
-       H5Dclose);
+  Id d(H5Dcreate2(id(), name.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT), H5Dclose);
   DEL_CHECK(d.valid(), join(where_, name) << ": cannot create dataset");
   if (n > 0)
     DEL_CHECK(H5Dwrite(d.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) >= 0,
@@ -136,8 +131,7 @@ void Group::write_strings(const std::string& name, const std::vector<std::string
   hsize_t n = values.size();
   Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
   Id type = string_type();
-  Id d(H5Dcreate2(id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-       H5Dclose);
+  Id d(H5Dcreate2(id(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
   DEL_CHECK(d.valid(), join(where_, name) << ": cannot create dataset");
   if (n > 0) H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data());
 }
@@ -239,8 +233,7 @@ void Group::set_attr(const std::string& name, const std::vector<double>& value) 
 std::string Group::attr_string(const std::string& name) const {
   Id a = open_attr(*this, name);
   Id ftype(H5Aget_type(a.get()), H5Tclose);
-  DEL_REQUIRE(H5Tget_class(ftype.get()) == H5T_STRING,
-              where_ << ": attribute '" << name << "' should be a string");
+  DEL_REQUIRE(H5Tget_class(ftype.get()) == H5T_STRING, where_ << ": attribute '" << name << "' should be a string");
   if (H5Tis_variable_str(ftype.get()) > 0) {
     Id type = string_type();
     char* p = nullptr;
@@ -296,7 +289,8 @@ template std::vector<std::uint8_t> Group::read<std::uint8_t>(const std::string&,
 // ---------------------------------------------------------------- files
 
 File::File(Id id, std::string path)
-    : file_(std::move(id)), path_(std::move(path)),
+    : file_(std::move(id)),
+      path_(std::move(path)),
       root_(Id(H5Gopen2(file_.get(), "/", H5P_DEFAULT), H5Gclose), path_ + ":/") {}
 
 File File::create(const std::string& path) {
@@ -334,8 +328,7 @@ void File::close() {
 
 // ---------------------------------------------------------------- appendable
 
-Appendable::Appendable(const Group& where, const std::string& name, std::size_t columns,
-                       std::size_t chunk_rows)
+Appendable::Appendable(const Group& where, const std::string& name, std::size_t columns, std::size_t chunk_rows)
     : where_(join(where.where(), name)), columns_(columns) {
   hsize_t dims[2] = {0, columns};
   hsize_t maxd[2] = {H5S_UNLIMITED, columns};
@@ -343,9 +336,9 @@ Appendable::Appendable(const Group& where, const std::string& name, std::size_t 
   Id space(H5Screate_simple(2, dims, maxd), H5Sclose);
   Id plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   H5Pset_chunk(plist.get(), 2, chunk);
-  dset_ = Id(H5Dcreate2(where.id(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
-                        plist.get(), H5P_DEFAULT),
-             H5Dclose);
+  dset_ =
+      Id(H5Dcreate2(where.id(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT),
+         H5Dclose);
   DEL_CHECK(dset_.valid(), where_ << ": cannot create extendible dataset");
 }
 

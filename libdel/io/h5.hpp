@@ -33,9 +33,8 @@ class Id {
 
 /// Element types the wrappers read and write.
 template <class T>
-concept Scalar = std::is_same_v<T, double> || std::is_same_v<T, float> ||
-                 std::is_same_v<T, std::int32_t> || std::is_same_v<T, std::int64_t> ||
-                 std::is_same_v<T, std::uint8_t>;
+concept Scalar = std::is_same_v<T, double> || std::is_same_v<T, float> || std::is_same_v<T, std::int32_t> ||
+    std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::uint8_t>;
 
 /// A location (the file's root or a group) that datasets, groups and attributes hang from.
 class Group {
@@ -71,13 +70,11 @@ class Group {
   /// Reads a whole dataset. `expected` gives the shape the caller needs; 0 in a slot means
   /// "any extent"; an empty `expected` accepts any shape. Mismatches fail naming both shapes.
   template <Scalar T>
-  [[nodiscard]] std::vector<T> read(const std::string& name, const Dims& expected = {},
-                                    Dims* found = nullptr) const;
+  [[nodiscard]] std::vector<T> read(const std::string& name, const Dims& expected = {}, Dims* found = nullptr) const;
   [[nodiscard]] std::vector<std::string> read_strings(const std::string& name) const;
   /// Rows [row0, row0 + n_rows) of a 2-D double dataset (clipped at its end), row-major: for
   /// streaming through histories far larger than memory.
-  [[nodiscard]] std::vector<double> read_rows(const std::string& name, std::uint64_t row0,
-                                              std::uint64_t n_rows) const;
+  [[nodiscard]] std::vector<double> read_rows(const std::string& name, std::uint64_t row0, std::uint64_t n_rows) const;
 
   void set_attr(const std::string& name, const std::string& value) const;
   void set_attr(const std::string& name, double value) const;
@@ -117,8 +114,7 @@ class File {
 /// a running job can be watched and a killed job keeps what it wrote (histories).
 class Appendable {
  public:
-  Appendable(const Group& where, const std::string& name, std::size_t columns,
-             std::size_t chunk_rows = 256);
+  Appendable(const Group& where, const std::string& name, std::size_t columns, std::size_t chunk_rows = 256);
   /// Opens an existing appendable dataset (for resume).
   static Appendable open(const Group& where, const std::string& name);
   /// Appends whole rows: `rows.size()` must be a multiple of the column count.

@@ -40,8 +40,8 @@ HistoryWriter HistoryWriter::resume(const std::string& path, std::size_t series_
   const auto& r = w.file_->root();
   w.series_.emplace(h5::Appendable::open(r, "series"));
   w.n_cols_ = w.series_->columns();
-  DEL_REQUIRE(w.series_->rows() >= series_rows, path << ": holds " << w.series_->rows()
-                                                     << " history rows, the checkpoint expects " << series_rows);
+  DEL_REQUIRE(w.series_->rows() >= series_rows,
+              path << ": holds " << w.series_->rows() << " history rows, the checkpoint expects " << series_rows);
   w.series_->truncate(series_rows);
   if (r.has("state")) {
     const auto s = r.open_group("state");
@@ -49,8 +49,8 @@ HistoryWriter HistoryWriter::resume(const std::string& path, std::size_t series_
     w.state_q_.emplace(h5::Appendable::open(s, "displacement"));
     w.state_v_.emplace(h5::Appendable::open(s, "velocity"));
     w.n_dof_ = w.state_v_->columns();
-    DEL_REQUIRE(w.state_t_->rows() >= state_rows, path << ": holds " << w.state_t_->rows()
-                                                       << " state samples, the checkpoint expects " << state_rows);
+    DEL_REQUIRE(w.state_t_->rows() >= state_rows,
+                path << ": holds " << w.state_t_->rows() << " state samples, the checkpoint expects " << state_rows);
     for (auto* a : {&*w.state_t_, &*w.state_q_, &*w.state_v_}) a->truncate(state_rows);
   }
   w.file_->flush();
@@ -58,10 +58,18 @@ HistoryWriter HistoryWriter::resume(const std::string& path, std::size_t series_
 }
 
 HistoryWriter::HistoryWriter(HistoryWriter&& o) noexcept
-    : file_(std::move(o.file_)), series_(std::move(o.series_)), state_t_(std::move(o.state_t_)),
-      state_q_(std::move(o.state_q_)), state_v_(std::move(o.state_v_)), series_buf_(std::move(o.series_buf_)),
-      t_buf_(std::move(o.t_buf_)), q_buf_(std::move(o.q_buf_)), v_buf_(std::move(o.v_buf_)),
-      n_cols_(o.n_cols_), n_dof_(o.n_dof_), flush_rows_(o.flush_rows_) {
+    : file_(std::move(o.file_)),
+      series_(std::move(o.series_)),
+      state_t_(std::move(o.state_t_)),
+      state_q_(std::move(o.state_q_)),
+      state_v_(std::move(o.state_v_)),
+      series_buf_(std::move(o.series_buf_)),
+      t_buf_(std::move(o.t_buf_)),
+      q_buf_(std::move(o.q_buf_)),
+      v_buf_(std::move(o.v_buf_)),
+      n_cols_(o.n_cols_),
+      n_dof_(o.n_dof_),
+      flush_rows_(o.flush_rows_) {
   o.file_.reset();  // the moved-from writer must not flush on destruction
 }
 

@@ -25,8 +25,7 @@ class HistoryWriter {
  public:
   /// Creates a new history (an existing file at `path` is replaced).
   HistoryWriter(const std::string& path, const HistoryLayout& layout, const Provenance& prov,
-                const std::vector<std::pair<std::string, const InputFile*>>& inputs,
-                std::size_t flush_rows = 256);
+                const std::vector<std::pair<std::string, const InputFile*>>& inputs, std::size_t flush_rows = 256);
   /// Reopens a history to continue a run: keeps the first `series_rows` and `state_rows` rows
   /// (those of the checkpoint) and drops the rest.
   static HistoryWriter resume(const std::string& path, std::size_t series_rows, std::size_t state_rows,

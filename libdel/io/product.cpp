@@ -56,8 +56,7 @@ std::string utc_now() {
   return buf;
 }
 
-OutputFile::OutputFile(std::string path, const std::string& schema_name, int schema_version,
-                       const Provenance& prov)
+OutputFile::OutputFile(std::string path, const std::string& schema_name, int schema_version, const Provenance& prov)
     : path_(std::move(path)), uuid_(new_uuid()) {
   const fs::path p(path_);
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
@@ -70,8 +69,8 @@ OutputFile::OutputFile(std::string path, const std::string& schema_name, int sch
   write_contract(file_->root(), schema_name, schema_version, uuid_, prov);
 }
 
-void write_contract(const h5::Group& r, const std::string& schema_name, int schema_version,
-                    const std::string& uuid, const Provenance& prov) {
+void write_contract(const h5::Group& r, const std::string& schema_name, int schema_version, const std::string& uuid,
+                    const Provenance& prov) {
   r.set_attr("schema", schema_name + "/" + std::to_string(schema_version));
   r.set_attr("uuid", uuid);
   r.set_attr("producer", prov.program + " " + del::version + " (git " + del::git_revision + ")");
@@ -117,9 +116,9 @@ InputFile::InputFile(std::string path, const std::string& schema_name, int max_v
   } catch (const std::exception&) {
     DEL_FAIL(bad_input, path_ << ": schema '" << s << "' has no version number");
   }
-  DEL_REQUIRE(version_ >= 1 && version_ <= max_version,
-              path_ << ": schema " << s << " is version " << version_ << ", this build reads "
-                    << schema_name << " up to version " << max_version);
+  DEL_REQUIRE(version_ >= 1 && version_ <= max_version, path_ << ": schema " << s << " is version " << version_
+                                                              << ", this build reads " << schema_name
+                                                              << " up to version " << max_version);
   DEL_REQUIRE(r.has_attr("uuid"), path_ << ": no 'uuid' attribute");
   uuid_ = r.attr_string("uuid");
 }
@@ -132,9 +131,9 @@ std::string InputFile::input_uuid(const std::string& role) const {
 void InputFile::require_made_from(const std::string& role, const InputFile& parent) const {
   const std::string u = input_uuid(role);
   DEL_REQUIRE(u == parent.uuid(), path_ << " was made from " << role << " file "
-                                        << (u.empty() ? std::string("(none recorded)") : u)
-                                        << ", not from " << parent.path() << " (uuid " << parent.uuid()
-                                        << "): remake it from " << parent.path());
+                                        << (u.empty() ? std::string("(none recorded)") : u) << ", not from "
+                                        << parent.path() << " (uuid " << parent.uuid() << "): remake it from "
+                                        << parent.path());
 }
 
 }  // namespace del::io

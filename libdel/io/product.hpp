@@ -32,8 +32,7 @@ class InputFile;
 /// destroyed without commit (an exception, an error), the temporary file is removed.
 class OutputFile {
  public:
-  OutputFile(std::string path, const std::string& schema_name, int schema_version,
-             const Provenance& prov);
+  OutputFile(std::string path, const std::string& schema_name, int schema_version, const Provenance& prov);
   OutputFile(std::string path, const Schema& schema, const Provenance& prov)
       : OutputFile(std::move(path), schema.name, schema.version, prov) {}
   OutputFile(const OutputFile&) = delete;
@@ -80,8 +79,8 @@ class InputFile {
 /// Writes the contract's root attributes (schema, uuid, producer, command line, created, config)
 /// on `root`. OutputFile does it for products; live files (histories, written in place while a
 /// run goes on so they can be watched) call it directly.
-void write_contract(const h5::Group& root, const std::string& schema_name, int schema_version,
-                    const std::string& uuid, const Provenance& prov);
+void write_contract(const h5::Group& root, const std::string& schema_name, int schema_version, const std::string& uuid,
+                    const Provenance& prov);
 
 /// Writes a small text product (a JSON verdict, a status file) atomically: a temporary name in
 /// the same folder, then rename, so a reader never sees half a file.

@@ -15,15 +15,16 @@ struct Schema {
 };
 
 namespace schema {
-inline constexpr Schema wing{"del.wing", 1};              ///< wingmesh: plate, wing surface, coupling (docs/wing.md)
-inline constexpr Schema modes{"del.modes", 1};            ///< modes: natural modes of the plate (docs/modes.md)
-inline constexpr Schema mesh{"del.mesh", 1};              ///< advfront: tunnel tetrahedra (docs/mesh.md)
-inline constexpr Schema partition{"del.partition", 1};    ///< partition: spanwise slabs (docs/partition.md)
-inline constexpr Schema flow{"del.flow", 1};              ///< delrun: a flow state (docs/run-folder.md)
-inline constexpr Schema history{"del.history", 1};        ///< delrun: time series of a run (docs/history.md)
-inline constexpr Schema checkpoint{"del.checkpoint", 1};  ///< delrun: a coupled run's restart state (docs/coupled-run.md)
-inline constexpr Schema modal_ke{"del.modal-ke", 1};      ///< modal-ke: kinetic energy per mode (docs/modal-ke.md)
-inline constexpr Schema verdict{"del.verdict", 1};        ///< classify: the verdict, JSON (docs/verdict.md)
+inline constexpr Schema wing{"del.wing", 1};            ///< wingmesh: plate, wing surface, coupling (docs/wing.md)
+inline constexpr Schema modes{"del.modes", 1};          ///< modes: natural modes of the plate (docs/modes.md)
+inline constexpr Schema mesh{"del.mesh", 1};            ///< advfront: tunnel tetrahedra (docs/mesh.md)
+inline constexpr Schema partition{"del.partition", 1};  ///< partition: spanwise slabs (docs/partition.md)
+inline constexpr Schema flow{"del.flow", 1};            ///< delrun: a flow state (docs/run-folder.md)
+inline constexpr Schema history{"del.history", 1};      ///< delrun: time series of a run (docs/history.md)
+inline constexpr Schema checkpoint{"del.checkpoint",
+                                   1};                ///< delrun: a coupled run's restart state (docs/coupled-run.md)
+inline constexpr Schema modal_ke{"del.modal-ke", 1};  ///< modal-ke: kinetic energy per mode (docs/modal-ke.md)
+inline constexpr Schema verdict{"del.verdict", 1};    ///< classify: the verdict, JSON (docs/verdict.md)
 
 /// The `schema` value a file carries, "<name>/<version>" (the JSON verdict's "schema" key).
 inline std::string stamp(const Schema& s) { return std::string(s.name) + "/" + std::to_string(s.version); }

@@ -47,9 +47,7 @@ TomlReader TomlReader::from_string(const std::string& text, const std::string& n
   }
 }
 
-const toml::node* TomlReader::find(const std::string& key) const {
-  return table_.at_path(key).node();
-}
+const toml::node* TomlReader::find(const std::string& key) const { return table_.at_path(key).node(); }
 
 bool TomlReader::has(const std::string& key) const { return find(key) != nullptr; }
 
@@ -58,8 +56,8 @@ double TomlReader::number(const std::string& key, const Range& range, std::optio
   const toml::node* n = find(key);
   double v = 0;
   if (!n) {
-    DEL_REQUIRE(fallback.has_value(), name_ << ": '" << key << "' is missing (a number in "
-                                            << range_text(range) << ")");
+    DEL_REQUIRE(fallback.has_value(),
+                name_ << ": '" << key << "' is missing (a number in " << range_text(range) << ")");
     v = *fallback;
   } else if (auto d = n->value<double>()) {
     v = *d;
@@ -77,14 +75,16 @@ long TomlReader::integer(const std::string& key, long lo, long hi, std::optional
   const toml::node* n = find(key);
   long v = 0;
   if (!n) {
-    DEL_REQUIRE(fallback.has_value(), name_ << ": '" << key << "' is missing (an integer in [" << lo << ", " << hi << "])");
+    DEL_REQUIRE(fallback.has_value(),
+                name_ << ": '" << key << "' is missing (an integer in [" << lo << ", " << hi << "])");
     v = *fallback;
   } else if (n->is_integer()) {
     v = static_cast<long>(*n->value<std::int64_t>());
   } else {
     DEL_FAIL(bad_input, name_ << ": '" << key << "' must be an integer");
   }
-  DEL_REQUIRE(v >= lo && v <= hi, name_ << ": '" << key << "' = " << v << " is out of range, expected [" << lo << ", " << hi << "]");
+  DEL_REQUIRE(v >= lo && v <= hi,
+              name_ << ": '" << key << "' = " << v << " is out of range, expected [" << lo << ", " << hi << "]");
   return v;
 }
 
@@ -107,8 +107,8 @@ std::string TomlReader::string(const std::string& key, const std::vector<std::st
     if (!ok) {
       std::ostringstream os;
       for (std::size_t i = 0; i < allowed.size(); ++i) os << (i ? ", " : "") << allowed[i];
-      DEL_FAIL(bad_input, name_ << ": '" << key << "' = '" << v << "' is not one of: " << os.str()
-                                << did_you_mean(v, allowed));
+      DEL_FAIL(bad_input,
+               name_ << ": '" << key << "' = '" << v << "' is not one of: " << os.str() << did_you_mean(v, allowed));
     }
   }
   return v;

@@ -102,7 +102,6 @@ std::vector<Point> split_edge(const std::array<double, 2>& a, const std::array<d
   return out;
 }
 
-
 // Position of cell (x, y) of an n x n grid (n = 2^order) along the Hilbert curve: the textbook
 // bit-by-bit construction with a rotate/flip of the quadrant (H. S. Warren, "Hacker's Delight",
 // 2nd ed., section 16-2). Nodes numbered along it are near each other in memory and in space.
@@ -134,8 +133,9 @@ PlanarMesh mesh_convex_polygon(const std::vector<std::array<double, 2>>& corners
     const auto& a = corners[k];
     const auto& b = corners[(k + 1) % nc];
     const auto& c = corners[(k + 2) % nc];
-    DEL_REQUIRE((b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) > 0,
-                "mesh_convex_polygon: corners are not a convex counter-clockwise polygon (corner " << (k + 1) % nc << ")");
+    DEL_REQUIRE(
+        (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) > 0,
+        "mesh_convex_polygon: corners are not a convex counter-clockwise polygon (corner " << (k + 1) % nc << ")");
     diameter = std::max(diameter, std::hypot(b[0] - a[0], b[1] - a[1]));
   }
 
@@ -212,7 +212,8 @@ PlanarMesh mesh_convex_polygon(const std::vector<std::array<double, 2>>& corners
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<Index> new_of(verts.size());
-  for (std::size_t k = 0; k < keyed.size(); ++k) new_of[static_cast<std::size_t>(keyed[k].second)] = static_cast<Index>(k);
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+    new_of[static_cast<std::size_t>(keyed[k].second)] = static_cast<Index>(k);
 
   PlanarMesh out;
   out.nodes.resize(static_cast<Eigen::Index>(verts.size()), 2);

@@ -17,8 +17,8 @@ namespace del::mesh {
 using SizeField = std::function<double(double x, double y)>;
 
 struct PlanarMesh {
-  Points2 nodes;                     ///< n x 2
-  Tris tris;                         ///< m x 3, counter-clockwise
+  Points2 nodes;  ///< n x 2
+  Tris tris;      ///< m x 3, counter-clockwise
   /// Per node, bit k set when the node lies on polygon edge k (corner k to corner k+1);
   /// corners carry two bits, interior nodes none.
   std::vector<std::uint8_t> edge_mask;

@@ -26,8 +26,8 @@ double surface_size(const geometry::Planform& planform, const SurfaceSizing& s, 
                d_le = line_distance(c[3], c[0], x, y);
   // The trailing edge of the 64A forms is straight (no curvature to resolve): it gets twice the
   // leading-edge size; the round nose and the tip closure get the edge size itself.
-  return std::min({s.max_size, s.edge_size + s.growth * d_le, s.edge_size + s.growth * d_tip,
-                   2 * s.edge_size + s.growth * d_te});
+  return std::min(
+      {s.max_size, s.edge_size + s.growth * d_le, s.edge_size + s.growth * d_tip, 2 * s.edge_size + s.growth * d_te});
 }
 
 WingSurface mesh_wing_surface(const geometry::WingShape& shape, const SurfaceSizing& sizing) {

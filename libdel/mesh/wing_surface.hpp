@@ -22,18 +22,18 @@ struct SurfaceSizing {
 enum class Side : std::uint8_t { upper = 0, lower = 1, both = 2 };
 
 struct WingSurface {
-  Points3 nodes;                    ///< n x 3; 0 .. n_planform-1 are the upper (or shared) nodes
-                                    ///< in planform-node order, then the lower-only nodes
-  Tris tris;                        ///< m x 3: first the upper triangles, then the lower ones
+  Points3 nodes;                        ///< n x 3; 0 .. n_planform-1 are the upper (or shared) nodes
+                                        ///< in planform-node order, then the lower-only nodes
+  Tris tris;                            ///< m x 3: first the upper triangles, then the lower ones
   std::vector<std::uint8_t> node_side;  ///< n, Side
   std::vector<std::uint8_t> tri_side;   ///< m, Side::upper or Side::lower
-  std::vector<Index> root_loop;     ///< the open root outline, ordered: root LE, along the upper
-                                    ///< skin to the root TE, back along the lower skin (the
-                                    ///< surface's own boundary direction)
-  Points2 planform_nodes;           ///< the planform triangulation lifted to both skins
-  Tris planform_tris;               ///< (upper triangle k and lower triangle n_up + k are
-                                    ///<  planform triangle k)
-  std::vector<Index> lower_of;      ///< planform node -> its lower-skin surface node
+  std::vector<Index> root_loop;         ///< the open root outline, ordered: root LE, along the upper
+                                        ///< skin to the root TE, back along the lower skin (the
+                                        ///< surface's own boundary direction)
+  Points2 planform_nodes;               ///< the planform triangulation lifted to both skins
+  Tris planform_tris;                   ///< (upper triangle k and lower triangle n_up + k are
+                                        ///<  planform triangle k)
+  std::vector<Index> lower_of;          ///< planform node -> its lower-skin surface node
 };
 
 WingSurface mesh_wing_surface(const geometry::WingShape& shape, const SurfaceSizing& sizing);

@@ -47,7 +47,8 @@ InteriorMotionState InteriorMotion::state() const {
 }
 
 void InteriorMotion::restore(const InteriorMotionState& s) {
-  DEL_REQUIRE(s.u_last.rows() == u_.rows(), "interior motion: restore of " << s.u_last.rows() << " velocities for " << u_.rows() << " nodes");
+  DEL_REQUIRE(s.u_last.rows() == u_.rows(),
+              "interior motion: restore of " << s.u_last.rows() << " velocities for " << u_.rows() << " nodes");
   velocity_.restore(s.n_starts, s.t_prev, s.x_prev, s.t_start, s.x_start);
   u_ = s.u_last;
   t_last_ = s.t_last;

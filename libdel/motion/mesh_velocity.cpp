@@ -9,9 +9,11 @@ MeshVelocity::MeshVelocity(Index n_nodes) : x_prev_(n_nodes, 3), x_start_(n_node
 }
 
 void MeshVelocity::begin_step(double t, const Points3& x) {
-  DEL_REQUIRE(x.rows() == x_start_.rows(), "mesh velocity: " << x.rows() << " positions for " << x_start_.rows() << " nodes");
+  DEL_REQUIRE(x.rows() == x_start_.rows(),
+              "mesh velocity: " << x.rows() << " positions for " << x_start_.rows() << " nodes");
   if (have_start_) {
-    DEL_REQUIRE(t > t_start_, "mesh velocity: step start " << t << " s not after the previous one " << t_start_ << " s");
+    DEL_REQUIRE(t > t_start_,
+                "mesh velocity: step start " << t << " s not after the previous one " << t_start_ << " s");
     x_prev_.swap(x_start_);  // no allocation: the buffers trade places
     t_prev_ = t_start_;
     have_previous_ = true;
@@ -24,7 +26,8 @@ void MeshVelocity::begin_step(double t, const Points3& x) {
 void MeshVelocity::restore(int n_starts, double t_prev, const Points3& x_prev, double t_start, const Points3& x_start) {
   DEL_REQUIRE(n_starts >= 0 && n_starts <= 2, "mesh velocity: restore with " << n_starts << " step starts (0..2)");
   DEL_REQUIRE(x_prev.rows() == x_prev_.rows() && x_start.rows() == x_start_.rows(),
-              "mesh velocity: restore of " << x_prev.rows() << " / " << x_start.rows() << " positions for " << x_start_.rows() << " nodes");
+              "mesh velocity: restore of " << x_prev.rows() << " / " << x_start.rows() << " positions for "
+                                           << x_start_.rows() << " nodes");
   DEL_REQUIRE(n_starts < 2 || t_start > t_prev, "mesh velocity: restored step starts not increasing");
   have_start_ = n_starts >= 1;
   have_previous_ = n_starts == 2;
@@ -41,8 +44,9 @@ void MeshVelocity::difference_velocity(double t0, const Points3& x0, double t, c
 
 void MeshVelocity::stage_velocity(double t, const Points3& x, Points3& u) const {
   DEL_REQUIRE(have_start_, "mesh velocity: begin_step before stage_velocity");
-  DEL_REQUIRE(x.rows() == x_start_.rows() && u.rows() == x.rows(),
-              "mesh velocity: " << x.rows() << " positions / " << u.rows() << " velocities for " << x_start_.rows() << " nodes");
+  DEL_REQUIRE(x.rows() == x_start_.rows() && u.rows() == x.rows(), "mesh velocity: " << x.rows() << " positions / "
+                                                                                     << u.rows() << " velocities for "
+                                                                                     << x_start_.rows() << " nodes");
   DEL_REQUIRE(t > t_start_, "mesh velocity: stage time " << t << " s not after the step start " << t_start_ << " s");
   if (!have_previous_) {
     difference_velocity(t_start_, x_start_, t, x, u);

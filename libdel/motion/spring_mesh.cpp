@@ -16,7 +16,8 @@ SpringMesh::SpringMesh(const Points3& x_ref, const Edges& edges, std::span<const
               "spring mesh: " << roles_.size() << " node roles for " << n << " nodes");
   DEL_REQUIRE(opt_.stiffness_exponent >= 0.0 && opt_.stiffness_exponent <= 4.0,
               "spring mesh: stiffness_exponent " << opt_.stiffness_exponent << " outside [0, 4]");
-  DEL_REQUIRE(opt_.sweeps >= 1 && opt_.sweeps <= 100000, "spring mesh: sweeps " << opt_.sweeps << " outside [1, 100000]");
+  DEL_REQUIRE(opt_.sweeps >= 1 && opt_.sweeps <= 100000,
+              "spring mesh: sweeps " << opt_.sweeps << " outside [1, 100000]");
   DEL_REQUIRE(opt_.tolerance >= 0.0 && opt_.tolerance < 1.0,
               "spring mesh: tolerance " << opt_.tolerance << " outside [0, 1)");
   DEL_REQUIRE(opt_.max_sweeps >= 1, "spring mesh: max_sweeps " << opt_.max_sweeps << " must be >= 1");
@@ -26,8 +27,9 @@ SpringMesh::SpringMesh(const Points3& x_ref, const Edges& edges, std::span<const
   std::vector<Index> degree(static_cast<std::size_t>(n) + 1, 0);
   for (Index e = 0; e < ne; ++e) {
     const Index a = edges_(e, 0), b = edges_(e, 1);
-    DEL_REQUIRE(a >= 0 && a < n && b >= 0 && b < n && a != b,
-                "spring mesh: edge " << e << " (" << a << ", " << b << ") is not a pair of distinct nodes of 0.." << n - 1);
+    DEL_REQUIRE(
+        a >= 0 && a < n && b >= 0 && b < n && a != b,
+        "spring mesh: edge " << e << " (" << a << ", " << b << ") is not a pair of distinct nodes of 0.." << n - 1);
     const double len = (x_ref_.row(b) - x_ref_.row(a)).norm();
     DEL_REQUIRE(len > 0.0, "spring mesh: edge " << e << " (" << a << ", " << b << ") has zero length");
     k_[static_cast<std::size_t>(e)] = std::pow(len, -opt_.stiffness_exponent);
@@ -75,8 +77,8 @@ SpringMesh::SpringMesh(const Points3& x_ref, const Edges& edges, std::span<const
   }
   for (Index i = 0; i < n; ++i)
     DEL_REQUIRE(reached[static_cast<std::size_t>(i)],
-                "spring mesh: free node " << i << " at (" << x_ref_(i, 0) << ", " << x_ref_(i, 1) << ", " << x_ref_(i, 2)
-                                          << ") is connected to no prescribed or fixed node");
+                "spring mesh: free node " << i << " at (" << x_ref_(i, 0) << ", " << x_ref_(i, 1) << ", "
+                                          << x_ref_(i, 2) << ") is connected to no prescribed or fixed node");
 
   std::vector<Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), Index{0});
@@ -125,7 +127,8 @@ void SpringMesh::build_rows(std::span<const Index> order) {
 SweepReport SpringMesh::move(Points3& x) const { return move(x, opt_.sweeps, opt_.tolerance); }
 
 SweepReport SpringMesh::move(Points3& x, int sweeps, double tolerance) const {
-  DEL_REQUIRE(x.rows() == x_ref_.rows(), "spring mesh: move of " << x.rows() << " positions, mesh has " << x_ref_.rows());
+  DEL_REQUIRE(x.rows() == x_ref_.rows(),
+              "spring mesh: move of " << x.rows() << " positions, mesh has " << x_ref_.rows());
   SweepReport rep;
   double scale2 = 0.0;
   for (const Index i : prescribed_) scale2 = std::max(scale2, (x.row(i) - x_ref_.row(i)).squaredNorm());
@@ -196,9 +199,9 @@ double SpringMesh::residual(const Points3& x) const {
 
 std::size_t SpringMesh::bytes() const {
   return sizeof(double) * (static_cast<std::size_t>(x_ref_.size()) + k_.size() + row_w_.size() + row_c_.size()) +
-         sizeof(Index) * (static_cast<std::size_t>(edges_.size()) + adj_start_.size() + adj_node_.size() +
-                          adj_edge_.size() + prescribed_.size() + row_node_.size() + row_start_.size() +
-                          row_nbr_.size()) +
+         sizeof(Index) *
+             (static_cast<std::size_t>(edges_.size()) + adj_start_.size() + adj_node_.size() + adj_edge_.size() +
+              prescribed_.size() + row_node_.size() + row_start_.size() + row_nbr_.size()) +
          roles_.size();
 }
 

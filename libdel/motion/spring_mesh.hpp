@@ -53,8 +53,7 @@ class SpringMesh {
   /// x_ref: reference (initial) positions; edges: every mesh edge once; roles: one per node.
   /// Refuses (exit 3) bad indices, zero-length edges, bad options and free nodes that no chain of
   /// edges connects to a prescribed or fixed node (their equilibrium would be undetermined).
-  SpringMesh(const Points3& x_ref, const Edges& edges, std::span<const NodeRole> roles,
-             const SpringOptions& options);
+  SpringMesh(const Points3& x_ref, const Edges& edges, std::span<const NodeRole> roles, const SpringOptions& options);
 
   /// Sweep order: a permutation of all nodes 0..n-1 (the global order of the MPI runs, or any
   /// other); entries that are not free nodes are skipped. Default: ascending node index.

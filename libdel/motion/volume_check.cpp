@@ -18,7 +18,9 @@ double VolumeCheck::signed_volume(const Points3& x, const Tets& tets, Index t) {
   const Eigen::Vector3d a = point(x, tets(t, 0));
   const Eigen::Vector3d u = point(x, tets(t, 1)) - a, v = point(x, tets(t, 2)) - a, w = point(x, tets(t, 3)) - a;
   // Triple product written out (no Eigen/Geometry dependency in the hot loop).
-  return (u(0) * (v(1) * w(2) - v(2) * w(1)) - u(1) * (v(0) * w(2) - v(2) * w(0)) + u(2) * (v(0) * w(1) - v(1) * w(0))) / 6.0;
+  return (u(0) * (v(1) * w(2) - v(2) * w(1)) - u(1) * (v(0) * w(2) - v(2) * w(0)) +
+          u(2) * (v(0) * w(1) - v(1) * w(0))) /
+         6.0;
 }
 
 double VolumeCheck::mean_ratio(const Points3& x, const Tets& tets, Index t) {
@@ -101,17 +103,20 @@ VolumeReport VolumeCheck::check(const Points3& x) const {
   for (int c = 0; c < 4; ++c) inv.centroid += 0.25 * point(x, tets_(inv.cell, c));
   for (int c = 0; c < 4; ++c) {
     const auto i = static_cast<std::size_t>(tets_(inv.cell, c));
-    for (auto s = static_cast<std::size_t>(node_cell_start_[i]); s < static_cast<std::size_t>(node_cell_start_[i + 1]); ++s) {
+    for (auto s = static_cast<std::size_t>(node_cell_start_[i]); s < static_cast<std::size_t>(node_cell_start_[i + 1]);
+         ++s) {
       const Index t = node_cell_[s];
       if (t == inv.cell) continue;
-      const bool seen = std::any_of(inv.nearby.begin(), inv.nearby.end(), [t](const NearbyCell& nc) { return nc.cell == t; });
+      const bool seen =
+          std::any_of(inv.nearby.begin(), inv.nearby.end(), [t](const NearbyCell& nc) { return nc.cell == t; });
       if (seen) continue;
       const double v = signed_volume(x, tets_, t);
       inv.nearby.push_back({t, v, v / v_ref_[static_cast<std::size_t>(t)]});
     }
   }
-  std::sort(inv.nearby.begin(), inv.nearby.end(),
-            [](const NearbyCell& a, const NearbyCell& b) { return a.ratio < b.ratio || (a.ratio == b.ratio && a.cell < b.cell); });
+  std::sort(inv.nearby.begin(), inv.nearby.end(), [](const NearbyCell& a, const NearbyCell& b) {
+    return a.ratio < b.ratio || (a.ratio == b.ratio && a.cell < b.cell);
+  });
   if (inv.nearby.size() > 8) inv.nearby.resize(8);
   rep.inversion = std::move(inv);
   return rep;
@@ -126,9 +131,9 @@ std::string VolumeReport::describe() const {
     return os.str();
   }
   const Inversion& inv = *inversion;
-  os << n_inverted << " cell(s) inverted by the mesh motion; worst: cell " << inv.cell << " at ("
-     << inv.centroid(0) << ", " << inv.centroid(1) << ", " << inv.centroid(2) << ") m, volume " << inv.volume
-     << " m^3 (reference " << inv.reference_volume << " m^3, ratio " << min_ratio << "); smallest volumes nearby:";
+  os << n_inverted << " cell(s) inverted by the mesh motion; worst: cell " << inv.cell << " at (" << inv.centroid(0)
+     << ", " << inv.centroid(1) << ", " << inv.centroid(2) << ") m, volume " << inv.volume << " m^3 (reference "
+     << inv.reference_volume << " m^3, ratio " << min_ratio << "); smallest volumes nearby:";
   for (const auto& nc : inv.nearby) os << " cell " << nc.cell << " " << nc.volume << " m^3 (ratio " << nc.ratio << ");";
   return os.str();
 }

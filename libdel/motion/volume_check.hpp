@@ -23,11 +23,11 @@ struct NearbyCell {
 };
 
 struct Inversion {
-  Index cell = -1;                  ///< the cell of smallest volume ratio (<= 0)
+  Index cell = -1;                    ///< the cell of smallest volume ratio (<= 0)
   Eigen::Vector3d centroid{0, 0, 0};  ///< m, current positions
-  double volume = 0.0;              ///< m^3, signed
-  double reference_volume = 0.0;    ///< m^3
-  std::vector<NearbyCell> nearby;   ///< cells sharing a node with it, smallest ratio first (<= 8)
+  double volume = 0.0;                ///< m^3, signed
+  double reference_volume = 0.0;      ///< m^3
+  std::vector<NearbyCell> nearby;     ///< cells sharing a node with it, smallest ratio first (<= 8)
 };
 
 struct VolumeReport {

@@ -12,15 +12,16 @@ LocalMesh build_local_mesh(const Points3& nodes, const Tets& tets, const Tris& f
   const auto n = static_cast<Index>(nodes.rows());
   DEL_REQUIRE(static_cast<std::size_t>(faces.rows()) == face_tag.size(),
               "local mesh: " << faces.rows() << " boundary faces but " << face_tag.size() << " tags");
-  DEL_REQUIRE(part.tets.size() == 4 * part.tet_global.size(),
-              "local mesh: the part lists " << part.tets.size() << " tet entries for " << part.tet_global.size() << " tets");
+  DEL_REQUIRE(part.tets.size() == 4 * part.tet_global.size(), "local mesh: the part lists "
+                                                                  << part.tets.size() << " tet entries for "
+                                                                  << part.tet_global.size() << " tets");
   // Global -> local over the whole mesh: one int per global node, the simplest exact lookup;
   // a rank already holds the global mesh while building its piece.
   std::vector<Index> local(static_cast<std::size_t>(n), -1);
   for (Index l = 0; l < part.n_local(); ++l) {
     const Index g = part.local_to_global[static_cast<std::size_t>(l)];
     DEL_REQUIRE(g >= 0 && g < n, "local mesh: the part names global node " << g << ", the mesh has " << n
-                                                                          << " (partition of another mesh?)");
+                                                                           << " (partition of another mesh?)");
     local[static_cast<std::size_t>(g)] = l;
   }
   LocalMesh m;
@@ -42,7 +43,8 @@ LocalMesh build_local_mesh(const Points3& nodes, const Tets& tets, const Tris& f
     DEL_REQUIRE(g >= 0 && g < tets.rows(), "local mesh: the part names tet " << g << ", the mesh has " << tets.rows());
     const Index* loc = part.tets.data() + 4 * t;
     for (int a = 0; a < 4; ++a)
-      DEL_REQUIRE(loc[a] >= 0 && loc[a] < part.n_local() && part.local_to_global[static_cast<std::size_t>(loc[a])] == tets(g, a),
+      DEL_REQUIRE(loc[a] >= 0 && loc[a] < part.n_local() &&
+                      part.local_to_global[static_cast<std::size_t>(loc[a])] == tets(g, a),
                   "local mesh: tet " << g << " of the part does not match the mesh (partition of another mesh?)");
     if (wanted(loc, 4)) kept.push_back(static_cast<Index>(t));
   }
@@ -54,7 +56,8 @@ LocalMesh build_local_mesh(const Points3& nodes, const Tets& tets, const Tris& f
   m.tets.resize(static_cast<Eigen::Index>(kept.size()), 4);
   for (std::size_t k = 0; k < kept.size(); ++k) {
     const auto t = static_cast<std::size_t>(kept[k]);
-    for (int a = 0; a < 4; ++a) m.tets(static_cast<Eigen::Index>(k), a) = part.tets[4 * t + static_cast<std::size_t>(a)];
+    for (int a = 0; a < 4; ++a)
+      m.tets(static_cast<Eigen::Index>(k), a) = part.tets[4 * t + static_cast<std::size_t>(a)];
     m.tet_global.push_back(part.tet_global[t]);
   }
   // Every tet touching an owned node must be there, or the owned stencil is cut.

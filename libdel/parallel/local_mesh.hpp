@@ -17,7 +17,7 @@ enum class LocalCells {
   /// Tets and faces with at least one owned node: the fluid contract with one ghost layer. With
   /// more layers the outer ghosts keep their slots (the exchange lists name them) but no cell.
   touching_owned,
-  all_local,       ///< every tet and face whose nodes are all local (for stencils reaching into the ghost layers)
+  all_local,  ///< every tet and face whose nodes are all local (for stencils reaching into the ghost layers)
 };
 
 struct LocalMesh {

@@ -18,7 +18,8 @@ void check_list(const std::vector<Index>& ptr, const std::vector<Index>& list, s
   for (std::size_t q = 0; q + 1 < ptr.size(); ++q)
     DEL_REQUIRE(ptr[q] <= ptr[q + 1], "MpiHalo: " << what << "_ptr decreases at neighbour " << q);
   for (Index i : list)
-    DEL_REQUIRE(i >= lo && i < hi, "MpiHalo: " << what << " names local node " << i << ", outside [" << lo << ", " << hi << ")");
+    DEL_REQUIRE(i >= lo && i < hi,
+                "MpiHalo: " << what << " names local node " << i << ", outside [" << lo << ", " << hi << ")");
 }
 
 // Collective: throws on every rank (exit 3) when `problem` is set on any rank.
@@ -65,7 +66,8 @@ MpiHalo::MpiHalo(const MpiComm& comm, const RankPart& part, int max_comp)
   std::vector<int> send_count(static_cast<std::size_t>(comm.size()), 0), expect(send_count.size(), 0);
   for (std::size_t q = 0; q < neighbours_.size(); ++q)
     send_count[static_cast<std::size_t>(neighbours_[q])] = static_cast<int>(send_ptr_[q + 1] - send_ptr_[q]);
-  mpi_check(MPI_Alltoall(send_count.data(), 1, MPI_INT, expect.data(), 1, MPI_INT, comm_), "MPI_Alltoall (halo counts)");
+  mpi_check(MPI_Alltoall(send_count.data(), 1, MPI_INT, expect.data(), 1, MPI_INT, comm_),
+            "MPI_Alltoall (halo counts)");
   std::vector<int> recv_count(send_count.size(), 0);
   for (std::size_t q = 0; q < neighbours_.size(); ++q)
     recv_count[static_cast<std::size_t>(neighbours_[q])] = static_cast<int>(recv_ptr_[q + 1] - recv_ptr_[q]);

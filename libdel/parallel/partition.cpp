@@ -32,11 +32,12 @@ Partition partition_slabs(const Points3& nodes, const Tets& tets, int n_parts, i
   const auto n = static_cast<Index>(nodes.rows());
   DEL_REQUIRE(n_parts >= 1, "partition: --parts must be at least 1, got " << n_parts);
   DEL_REQUIRE(ghost_layers >= 1 && ghost_layers <= 4, "partition: --ghost-layers must be 1 to 4, got " << ghost_layers);
-  DEL_REQUIRE(n >= 2 * n_parts, "partition: " << n << " nodes cannot make " << n_parts << " slabs of two nodes or more");
+  DEL_REQUIRE(n >= 2 * n_parts,
+              "partition: " << n << " nodes cannot make " << n_parts << " slabs of two nodes or more");
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
     for (int a = 0; a < 4; ++a)
-      DEL_REQUIRE(tets(t, a) >= 0 && tets(t, a) < n, "partition: tet " << t << " names node " << tets(t, a)
-                                                                       << ", the mesh has " << n);
+      DEL_REQUIRE(tets(t, a) >= 0 && tets(t, a) < n,
+                  "partition: tet " << t << " names node " << tets(t, a) << ", the mesh has " << n);
   Partition p;
   p.n_parts = n_parts;
   p.ghost_layers = ghost_layers;
@@ -51,7 +52,8 @@ Partition partition_slabs(const Points3& nodes, const Tets& tets, int n_parts, i
         static_cast<std::int32_t>((static_cast<std::int64_t>(k) * n_parts) / n);
   for (int r = 1; r < n_parts; ++r) {
     const Index first = static_cast<Index>((static_cast<std::int64_t>(r) * n + n_parts - 1) / n_parts);
-    p.cuts.push_back(0.5 * (nodes(order[static_cast<std::size_t>(first) - 1], 1) + nodes(order[static_cast<std::size_t>(first)], 1)));
+    p.cuts.push_back(0.5 * (nodes(order[static_cast<std::size_t>(first) - 1], 1) +
+                            nodes(order[static_cast<std::size_t>(first)], 1)));
   }
 
   std::vector<Index> ptr, adj;
@@ -63,7 +65,8 @@ Partition partition_slabs(const Points3& nodes, const Tets& tets, int n_parts, i
     RankPart part;
     std::vector<Index> front, touched;
     for (Index i = 0; i < n; ++i)
-      if (p.owner[static_cast<std::size_t>(i)] == r) front.push_back(i), layer[static_cast<std::size_t>(i)] = 0, touched.push_back(i);
+      if (p.owner[static_cast<std::size_t>(i)] == r)
+        front.push_back(i), layer[static_cast<std::size_t>(i)] = 0, touched.push_back(i);
     part.local_to_global = front;
     part.layer_offsets = {0, static_cast<Index>(front.size())};
     for (int l = 1; l <= ghost_layers; ++l) {
@@ -71,7 +74,8 @@ Partition partition_slabs(const Points3& nodes, const Tets& tets, int n_parts, i
       for (Index i : front)
         for (Index q = ptr[static_cast<std::size_t>(i)]; q < ptr[static_cast<std::size_t>(i) + 1]; ++q) {
           const Index j = adj[static_cast<std::size_t>(q)];
-          if (layer[static_cast<std::size_t>(j)] < 0) layer[static_cast<std::size_t>(j)] = l, next.push_back(j), touched.push_back(j);
+          if (layer[static_cast<std::size_t>(j)] < 0)
+            layer[static_cast<std::size_t>(j)] = l, next.push_back(j), touched.push_back(j);
         }
       std::sort(next.begin(), next.end());
       part.local_to_global.insert(part.local_to_global.end(), next.begin(), next.end());
@@ -123,7 +127,8 @@ Partition partition_slabs(const Points3& nodes, const Tets& tets, int n_parts, i
       const auto& other = p.ranks[static_cast<std::size_t>(s)];
       const auto it = std::find(other.neighbours.begin(), other.neighbours.end(), r);
       // Ghost relations are symmetric on an edge graph: r's owned nodes reach into s's ghosts.
-      DEL_CHECK(it != other.neighbours.end(), "partition: rank " << s << " holds ghosts of rank " << r << " but not the reverse");
+      DEL_CHECK(it != other.neighbours.end(),
+                "partition: rank " << s << " holds ghosts of rank " << r << " but not the reverse");
       const auto q = static_cast<std::size_t>(it - other.neighbours.begin());
       // Local (on r) indices of the nodes s receives from r, in s's order (ascending global).
       std::vector<Index> globals;
@@ -133,7 +138,8 @@ Partition partition_slabs(const Points3& nodes, const Tets& tets, int n_parts, i
       const auto owned_begin = part.local_to_global.begin(), owned_end = owned_begin + part.n_owned();
       for (Index g : globals) {
         const auto at = std::lower_bound(owned_begin, owned_end, g);
-        DEL_CHECK(at != owned_end && *at == g, "partition: node " << g << " sent by rank " << r << " is not owned by it");
+        DEL_CHECK(at != owned_end && *at == g,
+                  "partition: node " << g << " sent by rank " << r << " is not owned by it");
         part.send.push_back(static_cast<Index>(at - owned_begin));
       }
       part.send_ptr.push_back(static_cast<Index>(part.send.size()));

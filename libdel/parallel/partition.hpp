@@ -14,10 +14,10 @@ namespace del::par {
 
 /// What one rank holds.
 struct RankPart {
-  std::vector<Index> local_to_global;   ///< n_local, owned first then ghost layers
-  std::vector<Index> layer_offsets;     ///< L + 2 entries: [0, n_owned, end of layer 1, ..., n_local]
-  std::vector<Index> tets;              ///< local connectivity (k x 4) of every tet whose nodes are all local
-  std::vector<Index> tet_global;        ///< global index of each local tet
+  std::vector<Index> local_to_global;  ///< n_local, owned first then ghost layers
+  std::vector<Index> layer_offsets;    ///< L + 2 entries: [0, n_owned, end of layer 1, ..., n_local]
+  std::vector<Index> tets;             ///< local connectivity (k x 4) of every tet whose nodes are all local
+  std::vector<Index> tet_global;       ///< global index of each local tet
   /// Exchange lists, per neighbour rank: `recv` are local ghost indices filled from that rank,
   /// `send` are local owned indices sent to it; both ordered by global index, so a send list of
   /// rank s towards r matches r's receive list from s entry by entry.
@@ -29,8 +29,8 @@ struct RankPart {
 
 struct Partition {
   int n_parts = 0, ghost_layers = 0;
-  std::vector<double> cuts;        ///< n_parts - 1 planes y = const between slabs, m
-  std::vector<std::int32_t> owner; ///< per global node
+  std::vector<double> cuts;         ///< n_parts - 1 planes y = const between slabs, m
+  std::vector<std::int32_t> owner;  ///< per global node
   std::vector<RankPart> ranks;
 };
 

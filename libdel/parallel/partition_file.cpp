@@ -40,11 +40,13 @@ Partition read_partition(const io::InputFile& in, const io::InputFile* mesh, int
   p.ghost_layers = static_cast<int>(r.attr_int("ghost_layers"));
   const std::string redo = "rerun: partition MESH --parts " + std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) +
                            " --ghost-layers " + std::to_string(p.ghost_layers) + " -o part-" +
-                           std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) + "x" + std::to_string(p.ghost_layers) + ".h5";
+                           std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) + "x" + std::to_string(p.ghost_layers) +
+                           ".h5";
   if (mesh) {
     const std::string u = in.input_uuid("mesh");
-    DEL_REQUIRE(u == mesh->uuid(), in.path() << " was made from mesh " << (u.empty() ? "(none recorded)" : u) << ", not from "
-                                             << mesh->path() << " (uuid " << mesh->uuid() << "); " << redo);
+    DEL_REQUIRE(u == mesh->uuid(), in.path()
+                                       << " was made from mesh " << (u.empty() ? "(none recorded)" : u) << ", not from "
+                                       << mesh->path() << " (uuid " << mesh->uuid() << "); " << redo);
   }
   DEL_REQUIRE(n_ranks <= 0 || n_ranks == p.n_parts,
               in.path() << " has " << p.n_parts << " parts but the run has " << n_ranks << " ranks; " << redo);
@@ -64,8 +66,10 @@ Partition read_partition(const io::InputFile& in, const io::InputFile* mesh, int
     part.send_ptr = idx(g.read<std::int32_t>("send_ptr", {nb.size() + 1}));
     part.send = idx(g.read<std::int32_t>("send", {0}));
     const auto n_local = static_cast<Index>(part.local_to_global.size());
-    for (auto v : part.recv) DEL_REQUIRE(v >= part.n_owned() && v < n_local, g.where() << "/recv: " << v << " is not a ghost index");
-    for (auto v : part.send) DEL_REQUIRE(v >= 0 && v < part.n_owned(), g.where() << "/send: " << v << " is not an owned index");
+    for (auto v : part.recv)
+      DEL_REQUIRE(v >= part.n_owned() && v < n_local, g.where() << "/recv: " << v << " is not a ghost index");
+    for (auto v : part.send)
+      DEL_REQUIRE(v >= 0 && v < part.n_owned(), g.where() << "/send: " << v << " is not an owned index");
     p.ranks.push_back(std::move(part));
   }
   return p;

@@ -18,8 +18,8 @@ double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); 
 // found with hysteresis, with troughs at least 20 % below them), the fit uses the crests instead
 // (the envelope of the envelope), which for beating of steady modes is flat; at least three
 // crests are used, reaching back before the window (not before `t_min`) when it holds fewer.
-std::vector<EnvelopePoint> fit_points(const std::vector<EnvelopePoint>& env, double t0, double t1,
-                                      double t_min, bool& beating) {
+std::vector<EnvelopePoint> fit_points(const std::vector<EnvelopePoint>& env, double t0, double t1, double t_min,
+                                      bool& beating) {
   std::vector<EnvelopePoint> win, all;
   for (const auto& p : env) {
     if (p.time >= t0 && p.time <= t1) win.push_back(p);
@@ -42,12 +42,13 @@ std::vector<EnvelopePoint> fit_points(const std::vector<EnvelopePoint>& env, dou
     if (c.time >= t0) use.push_back(c);
   const std::size_t before = all_crests.size() - use.size();
   const std::size_t extra = use.size() < 3 ? std::min(before, 3 - use.size()) : 0;
-  use.insert(use.begin(), all_crests.begin() + static_cast<long>(before - extra), all_crests.begin() + static_cast<long>(before));
+  use.insert(use.begin(), all_crests.begin() + static_cast<long>(before - extra),
+             all_crests.begin() + static_cast<long>(before));
   return use;
 }
 
-SignalGrowth growth_in(const std::vector<EnvelopePoint>& env, double t0, double t1, double t_min,
-                       double period, double confidence, bool* beating = nullptr) {
+SignalGrowth growth_in(const std::vector<EnvelopePoint>& env, double t0, double t1, double t_min, double period,
+                       double confidence, bool* beating = nullptr) {
   SignalGrowth g;
   bool beat = false;
   const auto pts = fit_points(env, t0, t1, t_min, beat);
@@ -104,9 +105,8 @@ double share_of(const std::vector<std::pair<std::string, double>>& s, const std:
 
 }  // namespace
 
-Verdict classify(std::span<const double> time, std::span<const double> plunge,
-                 std::span<const double> pitch, const ModalEnergies* modal,
-                 const ClassifyOptions& opts) {
+Verdict classify(std::span<const double> time, std::span<const double> plunge, std::span<const double> pitch,
+                 const ModalEnergies* modal, const ClassifyOptions& opts) {
   DEL_REQUIRE(time.size() == plunge.size() && time.size() == pitch.size(),
               "classify: time, plunge and pitch must have the same length");
   DEL_REQUIRE(opts.window_cycles >= 2, "classify: the window must span at least 2 cycles");
@@ -156,8 +156,8 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge,
   if (modal && !modal->velocity.empty()) {
     const std::size_t k = modal->n_modes(), n = modal->time.size();
     for (const auto& [label, share] : v.dominant) {
-      const std::size_t j = static_cast<std::size_t>(
-          std::find(modal->labels.begin(), modal->labels.end(), label) - modal->labels.begin());
+      const std::size_t j = static_cast<std::size_t>(std::find(modal->labels.begin(), modal->labels.end(), label) -
+                                                     modal->labels.begin());
       std::vector<double> eta(n);
       for (std::size_t i = 0; i < n; ++i) eta[i] = modal->velocity[i * k + j];
       auto env = envelope(modal->time, eta);
@@ -192,9 +192,9 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge,
       v.confidence = se > 0 ? normal_cdf(g->per_cycle / se) : 1.0;
     } else {
       v.cls = "undecided";
-      v.confidence = se > 0 ? std::max({normal_cdf(std::abs(g->per_cycle) / se),
-                                        normal_cdf((tol - std::abs(g->per_cycle)) / se)})
-                            : 0.0;
+      v.confidence =
+          se > 0 ? std::max({normal_cdf(std::abs(g->per_cycle) / se), normal_cdf((tol - std::abs(g->per_cycle)) / se)})
+                 : 0.0;
       // The interval of a regression slope over n equally spaced points shrinks like n^{-3/2}:
       // find the window that brings it below what decides (exclude zero, or fit in the band).
       const double need = std::max(std::abs(g->per_cycle), tol - std::abs(g->per_cycle));
@@ -233,14 +233,11 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge,
 
 nlohmann::json to_json(const Verdict& v, const ClassifyOptions& opts) {
   auto growth = [](const SignalGrowth& g) {
-    return nlohmann::json{{"growth_rate_per_s", g.fit.rate},
-                          {"growth_rate_interval_per_s", {g.fit.lo, g.fit.hi}},
-                          {"growth_per_cycle", g.per_cycle},
-                          {"growth_per_cycle_interval", {g.per_cycle_lo, g.per_cycle_hi}},
-                          {"damping_ratio", g.damping_ratio},
-                          {"log_decrement", g.log_decrement},
-                          {"amplitude", g.amplitude},
-                          {"half_cycles", g.fit.n_points}};
+    return nlohmann::json{
+        {"growth_rate_per_s", g.fit.rate},  {"growth_rate_interval_per_s", {g.fit.lo, g.fit.hi}},
+        {"growth_per_cycle", g.per_cycle},  {"growth_per_cycle_interval", {g.per_cycle_lo, g.per_cycle_hi}},
+        {"damping_ratio", g.damping_ratio}, {"log_decrement", g.log_decrement},
+        {"amplitude", g.amplitude},         {"half_cycles", g.fit.n_points}};
   };
   nlohmann::json j;
   j["class"] = v.cls;
@@ -250,20 +247,25 @@ nlohmann::json to_json(const Verdict& v, const ClassifyOptions& opts) {
   j["period_s"] = v.period;
   j["window_s"] = {v.window_start, v.window_end};
   j["transient_end_s"] = v.transient_end;
-  j["thresholds"] = {{"window_cycles", opts.window_cycles}, {"neutral_per_cycle", opts.neutral_per_cycle},
-                     {"coupled_share", opts.coupled_share}, {"sdof_share", opts.sdof_share}};
+  j["thresholds"] = {{"window_cycles", opts.window_cycles},
+                     {"neutral_per_cycle", opts.neutral_per_cycle},
+                     {"coupled_share", opts.coupled_share},
+                     {"sdof_share", opts.sdof_share}};
   j["plunge_m"] = growth(v.plunge);
   j["pitch_rad"] = growth(v.pitch);
   j["plunge_before_window_m"] = growth(v.plunge_early);
   nlohmann::json modes = nlohmann::json::array();
-  for (const auto& m : v.modes) modes.push_back({{"mode", m.label}, {"energy_share", m.share}, {"velocity", growth(m.growth)}});
+  for (const auto& m : v.modes)
+    modes.push_back({{"mode", m.label}, {"energy_share", m.share}, {"velocity", growth(m.growth)}});
   j["modes"] = modes;
   j["governing"] = v.governing.empty() ? std::string("tip_plunge") : "mode " + v.governing;
   if (v.cls == "undecided") j["more_cycles_to_decide"] = v.more_cycles;
   nlohmann::json dom = nlohmann::json::array();
   for (const auto& [label, share] : v.dominant) dom.push_back({{"mode", label}, {"energy_share", share}});
   j["dominant_modes"] = dom;
-  j["flags"] = {{"bending_torsion", v.bending_torsion}, {"chimney", v.chimney}, {"single_dof", v.single_dof},
+  j["flags"] = {{"bending_torsion", v.bending_torsion},
+                {"chimney", v.chimney},
+                {"single_dof", v.single_dof},
                 {"beating", v.beating}};
   j["notes"] = v.notes;
   // JSON has no infinity: intervals without enough points come out as null.

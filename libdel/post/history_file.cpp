@@ -44,8 +44,8 @@ void read_history_state(const io::InputFile& f, std::vector<double>& time, Eigen
   const auto state = f.root().open_group("state");
   const Eigen::MatrixXd t = read_rows(state, "time", 1);
   velocity = read_rows(state, "velocity");
-  DEL_REQUIRE(velocity.rows() == t.rows(), f.path() << ": /state/velocity has " << velocity.rows()
-                                                    << " samples but /state/time " << t.rows());
+  DEL_REQUIRE(velocity.rows() == t.rows(),
+              f.path() << ": /state/velocity has " << velocity.rows() << " samples but /state/time " << t.rows());
   time.assign(t.data(), t.data() + t.rows());
 }
 
@@ -72,7 +72,8 @@ ModalBasis read_modal_basis(const io::InputFile& modes, int count) {
   trip.reserve(val.size());
   for (std::size_t i = 0; i < n_dof; ++i)
     for (auto p = ptr[i]; p < ptr[i + 1]; ++p) {
-      DEL_REQUIRE(col[p] >= 0 && static_cast<std::size_t>(col[p]) < n_dof, mg.where() << "/col: index " << col[p] << " out of range");
+      DEL_REQUIRE(col[p] >= 0 && static_cast<std::size_t>(col[p]) < n_dof,
+                  mg.where() << "/col: index " << col[p] << " out of range");
       trip.emplace_back(static_cast<int>(i), static_cast<int>(col[p]), val[p]);
     }
   b.mass.resize(static_cast<Eigen::Index>(n_dof), static_cast<Eigen::Index>(n_dof));

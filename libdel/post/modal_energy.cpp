@@ -6,11 +6,11 @@ namespace del::post {
 
 ModalEnergySeries modal_energies(const ModalBasis& basis, const Eigen::Ref<const Eigen::MatrixXd>& velocity) {
   const Eigen::Index n_dof = basis.shapes.rows();
-  DEL_REQUIRE(velocity.cols() == n_dof, "modal energies: the history has " << velocity.cols()
-                                         << " structural freedoms, the modes " << n_dof);
+  DEL_REQUIRE(velocity.cols() == n_dof,
+              "modal energies: the history has " << velocity.cols() << " structural freedoms, the modes " << n_dof);
   DEL_REQUIRE(basis.mass.rows() == n_dof && basis.mass.cols() == n_dof,
-              "modal energies: mass matrix is " << basis.mass.rows() << " x " << basis.mass.cols()
-                                                << ", expected " << n_dof << " x " << n_dof);
+              "modal energies: mass matrix is " << basis.mass.rows() << " x " << basis.mass.cols() << ", expected "
+                                                << n_dof << " x " << n_dof);
   ModalEnergySeries s;
   // M phi once, then one dense product for all samples: eta_dot = V (M Phi).
   const Eigen::MatrixXd m_phi = basis.mass * basis.shapes;

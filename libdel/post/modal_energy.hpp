@@ -12,10 +12,10 @@ namespace del::post {
 
 /// The first K modes and the mass matrix they are normalised with (from modes.h5).
 struct ModalBasis {
-  Eigen::MatrixXd shapes;                ///< n_dof x K, column k = phi_k
-  Eigen::SparseMatrix<double> mass;      ///< n_dof x n_dof
-  std::vector<std::string> labels;       ///< K
-  std::vector<double> frequency_hz;      ///< K
+  Eigen::MatrixXd shapes;            ///< n_dof x K, column k = phi_k
+  Eigen::SparseMatrix<double> mass;  ///< n_dof x n_dof
+  std::vector<std::string> labels;   ///< K
+  std::vector<double> frequency_hz;  ///< K
 };
 
 struct ModalEnergySeries {

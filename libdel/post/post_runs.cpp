@@ -1,6 +1,5 @@
 #include "libdel/post/post_runs.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,17 +16,18 @@ double run_modal_ke(const ModalKeOptions& o, const io::Provenance& prov, const L
   // Both must come from the same wing: the DOF numbering is that wing's plate mesh.
   const std::string hw = hist.input_uuid("wing"), mw = modes.input_uuid("wing");
   DEL_REQUIRE(!hw.empty() && hw == mw, o.history << " was made from wing " << (hw.empty() ? "(none recorded)" : hw)
-                                                 << " but " << o.modes << " from wing " << (mw.empty() ? "(none recorded)" : mw)
+                                                 << " but " << o.modes << " from wing "
+                                                 << (mw.empty() ? "(none recorded)" : mw)
                                                  << ": use modes of the wing the run used");
   const ModalBasis basis = read_modal_basis(modes, o.count);
   const auto k = static_cast<std::size_t>(basis.shapes.cols());
   const auto n_dof = static_cast<std::size_t>(basis.shapes.rows());
   DEL_REQUIRE(hist.root().has("state"), o.history << ": no structural state (/state) to project: "
-                                                   << "the run must sample the state (delrun --state-every)");
+                                                  << "the run must sample the state (delrun --state-every)");
   const auto state = hist.root().open_group("state");
   const h5::Dims dv = state.dims("velocity"), dt = state.dims("time");
   DEL_REQUIRE(dv.size() == 2 && dv[1] == n_dof, o.history << ": /state/velocity has " << (dv.size() == 2 ? dv[1] : 0)
-                                                           << " freedoms, " << o.modes << " has " << n_dof);
+                                                          << " freedoms, " << o.modes << " has " << n_dof);
   DEL_REQUIRE(dt.size() == 2 && dt[0] == dv[0], o.history << ": /state/time and /state/velocity differ in length");
   const std::size_t n = dv[0];
   DEL_REQUIRE(n > 0, o.history << ": /state holds no samples yet");
@@ -53,15 +53,16 @@ double run_modal_ke(const ModalKeOptions& o, const io::Provenance& prov, const L
     const auto vv = state.read_rows("velocity", r0, block);
     const std::size_t m = tv.size();
     for (std::size_t i = 0; i < vv.size(); ++i)
-      DEL_REQUIRE(std::isfinite(vv[i]), o.history << ": /state/velocity sample " << r0 + i / n_dof
-                                                  << " freedom " << i % n_dof << " is not finite");
+      DEL_REQUIRE(std::isfinite(vv[i]), o.history << ": /state/velocity sample " << r0 + i / n_dof << " freedom "
+                                                  << i % n_dof << " is not finite");
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> v(
         vv.data(), static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n_dof));
     const ModalEnergySeries s = modal_energies(basis, v);
     using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     RowMat vel = s.modal_velocity, ke = s.energy, frac = s.energy;
     for (std::size_t i = 0; i < m; ++i)
-      if (s.total[static_cast<Eigen::Index>(i)] > 0) frac.row(static_cast<Eigen::Index>(i)) /= s.total[static_cast<Eigen::Index>(i)];
+      if (s.total[static_cast<Eigen::Index>(i)] > 0)
+        frac.row(static_cast<Eigen::Index>(i)) /= s.total[static_cast<Eigen::Index>(i)];
     a_time.append(tv);
     a_vel.append(std::span<const double>(vel.data(), m * k));
     a_ke.append(std::span<const double>(ke.data(), m * k));
@@ -74,8 +75,8 @@ double run_modal_ke(const ModalKeOptions& o, const io::Provenance& prov, const L
   progress.finish();
   out.commit();
 
-  log.note(std::to_string(n) + " samples, " + std::to_string(k) + " modes; largest share of kinetic energy outside them: " +
-           std::to_string(worst));
+  log.note(std::to_string(n) + " samples, " + std::to_string(k) +
+           " modes; largest share of kinetic energy outside them: " + std::to_string(worst));
   return worst;
 }
 
@@ -92,13 +93,16 @@ Verdict run_classify(const ClassifyRunOptions& o, const io::Provenance& prov, co
   for (const auto* col : {&t, &plunge, &pitch})
     for (std::size_t i = 0; i < col->size(); ++i)
       DEL_REQUIRE(std::isfinite((*col)[i]), o.history << ": /series row " << i << " has a non-finite "
-                                                      << (col == &t ? "time" : col == &plunge ? "tip_plunge" : "tip_pitch"));
+                                                      << (col == &t        ? "time"
+                                                          : col == &plunge ? "tip_plunge"
+                                                                           : "tip_pitch"));
   ClassifyOptions co = o.classify;
   if (co.period <= 0 && h.first_bending_hz > 0) co.period = 1.0 / h.first_bending_hz;
   const double span = t.empty() ? 0.0 : t.back() - t.front();
   const double cycle = co.period > 0 ? co.period : mean_period(t, plunge);
-  DEL_REQUIRE(cycle > 0 && span >= cycle, o.history << ": covers " << span << " s, shorter than one cycle"
-                                                    << (cycle > 0 ? " (" + std::to_string(cycle) + " s)" : std::string()));
+  DEL_REQUIRE(cycle > 0 && span >= cycle, o.history
+                                              << ": covers " << span << " s, shorter than one cycle"
+                                              << (cycle > 0 ? " (" + std::to_string(cycle) + " s)" : std::string()));
   const Verdict v = classify(t, plunge, pitch, modal ? &*modal : nullptr, co);
 
   nlohmann::json j = to_json(v, co);

@@ -18,8 +18,7 @@ struct Extremum {
 // minima). Noise near a flat crest then cannot create spurious pairs of extrema, while the
 // threshold follows the amplitude as it grows or decays by decades. Each accepted extremum is
 // refined by the parabola through its sample and the two beside it.
-std::vector<Extremum> extrema(std::span<const double> t, std::span<const double> x,
-                              double reversal = 0.3) {
+std::vector<Extremum> extrema(std::span<const double> t, std::span<const double> x, double reversal = 0.3) {
   std::vector<Extremum> out;
   const std::size_t n = x.size();
   if (n < 3) return out;
@@ -63,8 +62,7 @@ std::vector<Extremum> extrema(std::span<const double> t, std::span<const double>
 
 }  // namespace
 
-std::vector<EnvelopePoint> envelope(std::span<const double> t, std::span<const double> x,
-                                    double noise_floor) {
+std::vector<EnvelopePoint> envelope(std::span<const double> t, std::span<const double> x, double noise_floor) {
   DEL_REQUIRE(t.size() == x.size(), "envelope: " << t.size() << " times but " << x.size() << " values");
   const auto ex = extrema(t, x);
   std::vector<EnvelopePoint> pts;
@@ -81,12 +79,12 @@ std::vector<EnvelopePoint> envelope(std::span<const double> t, std::span<const d
 double normal_quantile(double p) {
   DEL_REQUIRE(p > 0 && p < 1, "normal quantile of p = " << p);
   // P. J. Acklam, "An algorithm for computing the inverse normal cumulative distribution function".
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                                 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                                 1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                                  6.680131188771972e+01, -1.328068155288572e+01};
   static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                                 -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+                                 -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
                                  3.754408661907416e+00};
   const double plow = 0.02425;
@@ -169,7 +167,8 @@ std::vector<EnvelopePoint> envelope_crests(std::span<const EnvelopePoint> env) {
   std::vector<EnvelopePoint> out;
   const auto ex = extrema(t, a);
   for (std::size_t i = 0; i < ex.size(); ++i) {
-    const bool is_max = (i > 0 && ex[i].value > ex[i - 1].value) || (i + 1 < ex.size() && ex[i].value > ex[i + 1].value);
+    const bool is_max =
+        (i > 0 && ex[i].value > ex[i - 1].value) || (i + 1 < ex.size() && ex[i].value > ex[i + 1].value);
     if (is_max) out.push_back({ex[i].time, ex[i].value});
   }
   return out;

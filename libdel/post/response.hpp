@@ -19,15 +19,14 @@ struct EnvelopePoint {
 /// confirms an extremum, so noise on a crest does not split it) and refined by a parabola
 /// through the three samples around each; then half-swings between consecutive extrema. Extrema smaller than
 /// `noise_floor` times the largest swing are ignored (round-off wiggles of a quiet signal).
-std::vector<EnvelopePoint> envelope(std::span<const double> t, std::span<const double> x,
-                                    double noise_floor = 1e-9);
+std::vector<EnvelopePoint> envelope(std::span<const double> t, std::span<const double> x, double noise_floor = 1e-9);
 
 /// Weighted least-squares fit log(a) = c + s t over envelope points (weights a^2: a fixed-size
 /// amplitude error matters more on small amplitudes).
 struct GrowthFit {
-  double rate = 0;        ///< s, 1/s (positive: growing)
-  double std_error = 0;   ///< standard error of s, 1/s
-  double lo = 0, hi = 0;  ///< confidence interval of s at the requested level, 1/s
+  double rate = 0;           ///< s, 1/s (positive: growing)
+  double std_error = 0;      ///< standard error of s, 1/s
+  double lo = 0, hi = 0;     ///< confidence interval of s at the requested level, 1/s
   double amplitude_end = 0;  ///< fitted amplitude at the last point
   int n_points = 0;
   double t_first = 0, t_last = 0;

@@ -21,7 +21,8 @@
 namespace del::solver {
 
 StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::Provenance& provenance, const Log& log) {
-  DEL_REQUIRE(o.kick_velocity >= 0 && std::isfinite(o.kick_velocity), "--kick-velocity " << o.kick_velocity << " must be >= 0 (m/s)");
+  DEL_REQUIRE(o.kick_velocity >= 0 && std::isfinite(o.kick_velocity),
+              "--kick-velocity " << o.kick_velocity << " must be >= 0 (m/s)");
   DEL_REQUIRE(o.tip_load >= 0 && std::isfinite(o.tip_load), "--tip-load " << o.tip_load << " must be >= 0 (N)");
   DEL_REQUIRE(!o.duration || (std::isfinite(*o.duration) && *o.duration > 0), "--duration must be > 0 s");
   DEL_REQUIRE(std::isfinite(o.cycles) && o.cycles > 0, "--cycles must be > 0");
@@ -54,11 +55,13 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
     std::ostringstream os;
     os << "plate " << mesh.n_nodes() << " nodes, " << mesh.n_tris() << " triangles; highest frequencies: physical "
        << physical.in_plane << " (in-plane), " << physical.out_of_plane << " (out-of-plane) rad/s -> stable step "
-       << corotational::stable_step(physical.max(), o.safety) << " s; with rotary x" << o.rotary_scaling << ", in-plane x"
-       << o.in_plane_scaling << ", selective in-plane " << o.in_plane_selective << ": " << limits.in_plane << ", " << limits.out_of_plane << " rad/s -> " << dt_stable << " s";
+       << corotational::stable_step(physical.max(), o.safety) << " s; with rotary x" << o.rotary_scaling
+       << ", in-plane x" << o.in_plane_scaling << ", selective in-plane " << o.in_plane_selective << ": "
+       << limits.in_plane << ", " << limits.out_of_plane << " rad/s -> " << dt_stable << " s";
     log.note(os.str());
   }
-  DEL_REQUIRE(!o.dt || *o.dt <= dt_stable, "--dt " << *o.dt << " s exceeds the stable step " << dt_stable << " s of this plate");
+  DEL_REQUIRE(!o.dt || *o.dt <= dt_stable,
+              "--dt " << *o.dt << " s exceeds the stable step " << dt_stable << " s of this plate");
   const double dt = o.dt.value_or(dt_stable);
   const double duration = o.duration.value_or(o.cycles / f1);
   DEL_REQUIRE(std::isfinite(duration) && duration > 0, "duration undefined: no first-bending frequency in " << o.modes);
@@ -73,8 +76,8 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
     std::vector<double> factors;
     for (int k = 1; k <= 10; ++k) factors.push_back(0.1 * k);
     s.q = corotational::static_path(model, load, factors).back().q;
-    log.note("static start under a tip load of " + std::to_string(o.tip_load) + " N: tip w " + std::to_string(s.q(5 * tip.le + 2)) +
-             " m (LE), " + std::to_string(s.q(5 * tip.te + 2)) + " m (TE)");
+    log.note("static start under a tip load of " + std::to_string(o.tip_load) + " N: tip w " +
+             std::to_string(s.q(5 * tip.le + 2)) + " m (LE), " + std::to_string(s.q(5 * tip.te + 2)) + " m (TE)");
   } else {
     const std::size_t k = structure::find_mode(modes, o.kick_mode, "--kick-mode", o.modes);
     s.v = mode_kick(modes, k, mesh, o.kick_velocity, o.modes);
@@ -84,15 +87,17 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   std::filesystem::create_directories(o.run_dir);
   const std::string path = (std::filesystem::path(o.run_dir) / "history.h5").string();
   io::HistoryLayout layout;
-  layout.columns = {"time", "step", "dt", "tip_le_u", "tip_le_v", "tip_le_w", "tip_te_u", "tip_te_v", "tip_te_w",
-                    "tip_plunge", "tip_pitch", "kinetic_energy", "strain_energy", "external_work"};
+  layout.columns = {"time",          "step",         "dt",       "tip_le_u",   "tip_le_v",  "tip_le_w",
+                    "tip_te_u",      "tip_te_v",     "tip_te_w", "tip_plunge", "tip_pitch", "kinetic_energy",
+                    "strain_energy", "external_work"};
   layout.n_dof = static_cast<std::size_t>(mesh.n_dofs());
   layout.dof_per_node = structure::n_dof_per_node;
   layout.root_chord = root_chord;
   layout.first_bending_hz = f1;
   // In an optional so it is closed (HDF5 file lock released) when the run returns.
   std::optional<io::HistoryWriter> history;
-  history.emplace(path, layout, provenance, std::vector<std::pair<std::string, const io::InputFile*>>{{"wing", &wing}, {"modes", &modes_file}});
+  history.emplace(path, layout, provenance,
+                  std::vector<std::pair<std::string, const io::InputFile*>>{{"wing", &wing}, {"modes", &modes_file}});
 
   corotational::Energies e;
   e.kinetic = dyn.kinetic_energy(s.v);
@@ -102,13 +107,19 @@ StructureRunSummary run_structure_only(const StructureRunOptions& o, const io::P
   sum.dt = dt;
   auto record = [&](long step) {
     const TipMotion m = tip_motion(mesh, tip, s.q);
-    const double row[] = {s.time, static_cast<double>(step), dt, m.le(0), m.le(1), m.le(2), m.te(0), m.te(1), m.te(2),
-                          m.plunge, m.pitch, e.kinetic, e.strain, e.external_work};
+    const double row[] = {s.time,   static_cast<double>(step),
+                          dt,       m.le(0),
+                          m.le(1),  m.le(2),
+                          m.te(0),  m.te(1),
+                          m.te(2),  m.plunge,
+                          m.pitch,  e.kinetic,
+                          e.strain, e.external_work};
     history->add_series(row);
     if (step % o.state_every == 0)
       history->add_state(s.time, std::span<const double>(s.q.data(), static_cast<std::size_t>(s.q.size())),
-                        std::span<const double>(s.v.data(), static_cast<std::size_t>(s.v.size())));
-    if (e0 > 0) sum.energy_drift = std::max(sum.energy_drift, std::abs((e.kinetic + e.strain - e.external_work) / e0 - 1));
+                         std::span<const double>(s.v.data(), static_cast<std::size_t>(s.v.size())));
+    if (e0 > 0)
+      sum.energy_drift = std::max(sum.energy_drift, std::abs((e.kinetic + e.strain - e.external_work) / e0 - 1));
   };
 
   const long n_steps = static_cast<long>(std::ceil(duration / dt - 1e-9));

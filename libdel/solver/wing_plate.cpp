@@ -9,8 +9,10 @@ namespace del::solver {
 
 ExplicitPlate::ExplicitPlate(const structure::Plate& plate, const StructureRunOptions& o)
     : model_(plate.mesh, plate.material),
-      dyn_(model_, corotational::scaled_mass(plate.mesh, plate.material, {o.rotary_scaling, o.in_plane_scaling, o.in_plane_selective})),
-      limits_(corotational::highest_frequencies(structure::assemble_stiffness(plate.mesh, plate.material), dyn_.mass(), dyn_.dofs())),
+      dyn_(model_, corotational::scaled_mass(plate.mesh, plate.material,
+                                             {o.rotary_scaling, o.in_plane_scaling, o.in_plane_selective})),
+      limits_(corotational::highest_frequencies(structure::assemble_stiffness(plate.mesh, plate.material), dyn_.mass(),
+                                                dyn_.dofs())),
       stable_step_(corotational::stable_step(limits_.max(), o.safety)) {}
 
 TipChord read_tip_chord(const io::InputFile& wing, const structure::PlateMesh& mesh) {
@@ -20,8 +22,9 @@ TipChord read_tip_chord(const io::InputFile& wing, const structure::PlateMesh& m
   if (st.has_attr("tip_le_node") && st.has_attr("tip_te_node")) {
     t.le = static_cast<Index>(st.attr_int("tip_le_node"));
     t.te = static_cast<Index>(st.attr_int("tip_te_node"));
-    DEL_REQUIRE(t.le >= 0 && t.le < n && t.te >= 0 && t.te < n && t.le != t.te,
-                wing.path() << ": /structure tip_le_node " << t.le << " / tip_te_node " << t.te << " are not two plate nodes");
+    DEL_REQUIRE(
+        t.le >= 0 && t.le < n && t.te >= 0 && t.te < n && t.le != t.te,
+        wing.path() << ": /structure tip_le_node " << t.le << " / tip_te_node " << t.te << " are not two plate nodes");
     return t;
   }
   // A plate written without them: the outermost span station, smallest and largest x.
@@ -59,8 +62,8 @@ Eigen::VectorXd mode_kick(const structure::ModeTable& modes, std::size_t k, cons
 }
 
 std::string kick_note(const structure::ModeTable& modes, std::size_t k, double peak_velocity) {
-  return "kick in mode " + std::to_string(k + 1) + " (" + modes.labels[k] + ", " + std::to_string(modes.frequency_hz[k]) +
-         " Hz), peak w_dot " + std::to_string(peak_velocity) + " m/s";
+  return "kick in mode " + std::to_string(k + 1) + " (" + modes.labels[k] + ", " +
+         std::to_string(modes.frequency_hz[k]) + " Hz), peak w_dot " + std::to_string(peak_velocity) + " m/s";
 }
 
 }  // namespace del::solver

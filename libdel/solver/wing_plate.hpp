@@ -51,15 +51,16 @@ struct TipChord {
 /// The tip response of plate displacements `q` (empty: the rigid wing, all zero).
 struct TipMotion {
   Eigen::Vector3d le = Eigen::Vector3d::Zero(), te = Eigen::Vector3d::Zero();  ///< displacements (m)
-  double plunge = 0;  ///< mean w of the two nodes (m)
-  double pitch = 0;   ///< rad, nose up positive: the chord's angle from LE to TE
+  double plunge = 0;                                                           ///< mean w of the two nodes (m)
+  double pitch = 0;  ///< rad, nose up positive: the chord's angle from LE to TE
 };
 [[nodiscard]] TipMotion tip_motion(const structure::PlateMesh& mesh, const TipChord& tip, const Eigen::VectorXd& q);
 
 /// The velocity field of a kick in mode `k`: the mode shape scaled to a peak transverse velocity
 /// of `peak_velocity` (m/s). A mode without transverse motion is refused (exit 3 naming `modes_path`).
-[[nodiscard]] Eigen::VectorXd mode_kick(const structure::ModeTable& modes, std::size_t k, const structure::PlateMesh& mesh,
-                                        double peak_velocity, const std::string& modes_path);
+[[nodiscard]] Eigen::VectorXd mode_kick(const structure::ModeTable& modes, std::size_t k,
+                                        const structure::PlateMesh& mesh, double peak_velocity,
+                                        const std::string& modes_path);
 
 /// The note of a kick: mode number, label, frequency and peak velocity.
 [[nodiscard]] std::string kick_note(const structure::ModeTable& modes, std::size_t k, double peak_velocity);

@@ -38,8 +38,8 @@ EigenPairs dense_lowest(Eigen::MatrixXd a, Eigen::MatrixXd b, int count) {
   std::vector<double> work(lwork);
   dsygvx_(&itype, "V", "I", "L", &n, a.data(), &n, b.data(), &n, &vl, &vu, &il, &iu, &abstol, &found, w.data(),
           z.data(), &n, work.data(), &lwork, iwork.data(), ifail.data(), &info, 1, 1, 1);
-  DEL_CHECK(!(info > n), "mass matrix is not positive definite (leading minor " << info - n
-                             << " of " << n << "): a node without mass, or a degenerate element");
+  DEL_CHECK(!(info > n), "mass matrix is not positive definite (leading minor "
+                             << info - n << " of " << n << "): a node without mass, or a degenerate element");
   DEL_CHECK(info == 0, "dsygvx: " << info << " eigenvectors did not converge");
   DEL_CHECK(found == count, "dsygvx returned " << found << " eigenpairs, asked for " << count);
   return {w.head(count), z};
@@ -104,8 +104,7 @@ EigenPairs lowest_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, int c
     for (int i = 0; i < static_cast<int>(rows.size()); ++i) local[rows[i]] = i;
     const int want = std::min(count, static_cast<int>(rows.size()));
     solved.push_back(dense_lowest(dense_block(K, rows, local), dense_block(M, rows, local), want));
-    for (int c = 0; c < want; ++c)
-      pairs.push_back({solved.back().values(c), static_cast<int>(solved.size()) - 1, c});
+    for (int c = 0; c < want; ++c) pairs.push_back({solved.back().values(c), static_cast<int>(solved.size()) - 1, c});
   }
   std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.value < b.value; });
 
@@ -114,7 +113,8 @@ EigenPairs lowest_eigenpairs(const SparseMatrix& K, const SparseMatrix& M, int c
     const Pair& p = pairs[c];
     out.values(c) = p.value;
     const auto& rows = parts[p.block];
-    for (int i = 0; i < static_cast<int>(rows.size()); ++i) out.vectors(rows[i], c) = solved[p.block].vectors(i, p.column);
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i)
+      out.vectors(rows[i], c) = solved[p.block].vectors(i, p.column);
   }
   return out;
 }

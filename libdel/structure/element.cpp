@@ -167,8 +167,8 @@ ElementMatrix plate_stiffness(const Corners& xy, const PlateMaterial& m) {
 ElementMatrix plate_mass(const Corners& xy, const PlateMaterial& m) {
   // Linear shape functions: integral of L_i L_j over the triangle = A (1 + delta_ij) / 12.
   const double a = triangle_area(xy), h = m.thickness;
-  const double per_area[n_dof_per_node] = {m.density * h, m.density * h, m.density * h,
-                                           m.density * h * h * h / 12, m.density * h * h * h / 12};
+  const double per_area[n_dof_per_node] = {m.density * h, m.density * h, m.density * h, m.density * h * h * h / 12,
+                                           m.density * h * h * h / 12};
   ElementMatrix mass = ElementMatrix::Zero();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)

@@ -21,7 +21,7 @@ struct ModeShapeClass {
   /// Sign changes along the span of the family's chord quantity (mean deflection, twist or
   /// camber): the nodal lines across the span, a cross-check of the label's number.
   int spanwise_nodes = 0;
-  std::string label;     ///< "1B", "1T", "2B", "1C", ... set by label_modes
+  std::string label;  ///< "1B", "1T", "2B", "1C", ... set by label_modes
 };
 
 /// Family and shares of a mode shape given over all freedoms (n_dof_per_node per node). The span
@@ -39,7 +39,7 @@ struct PlateModes {
   Eigen::VectorXd generalised_mass;  ///< phi^T M phi of each stored shape (1 to round-off)
   Eigen::MatrixXd shapes;            ///< one column per mode over all freedoms (fixed ones 0), m and rad
   std::vector<ModeShapeClass> classes;
-  SparseMatrix mass;                 ///< the consistent mass M over all freedoms the shapes are normalised with
+  SparseMatrix mass;  ///< the consistent mass M over all freedoms the shapes are normalised with
 };
 
 /// The `count` lowest natural modes of the plate clamped at its clamped nodes. Shapes are

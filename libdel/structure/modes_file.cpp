@@ -24,8 +24,8 @@ Plate read_plate(const io::InputFile& wing) {
 
   const auto m = wing.root().open_group("material");
   Plate plate{PlateMesh::build(std::move(p), std::move(t), std::move(clamped), structure.where()),
-              PlateMaterial{m.attr_double("youngs_modulus"), m.attr_double("poisson_ratio"),
-                            m.attr_double("density"), m.attr_double("thickness")}};
+              PlateMaterial{m.attr_double("youngs_modulus"), m.attr_double("poisson_ratio"), m.attr_double("density"),
+                            m.attr_double("thickness")}};
   plate.material.validate(m.where());
   return plate;
 }

@@ -19,8 +19,7 @@ double PlateMaterial::bending_stiffness() const {
   return youngs_modulus * thickness * thickness * thickness / (12 * (1 - poisson_ratio * poisson_ratio));
 }
 
-PlateMesh PlateMesh::build(Points3 nodes, Tris tris, std::vector<std::uint8_t> clamped,
-                           const std::string& where) {
+PlateMesh PlateMesh::build(Points3 nodes, Tris tris, std::vector<std::uint8_t> clamped, const std::string& where) {
   const Index n = static_cast<Index>(nodes.rows());
   DEL_REQUIRE(n >= 3, where << ": " << n << " nodes, expected at least 3");
   DEL_REQUIRE(tris.rows() >= 1, where << ": no triangles");
@@ -42,8 +41,8 @@ PlateMesh PlateMesh::build(Points3 nodes, Tris tris, std::vector<std::uint8_t> c
     const auto a = nodes.row(tris(t, 0)), b = nodes.row(tris(t, 1)), c = nodes.row(tris(t, 2));
     const double twice_area = (b(0) - a(0)) * (c(1) - a(1)) - (c(0) - a(0)) * (b(1) - a(1));
     DEL_REQUIRE(twice_area > 1e-12 * size * size,
-                where << ": triangle " << t << " (nodes " << tris(t, 0) << ", " << tris(t, 1) << ", "
-                      << tris(t, 2) << ") has area " << 0.5 * twice_area
+                where << ": triangle " << t << " (nodes " << tris(t, 0) << ", " << tris(t, 1) << ", " << tris(t, 2)
+                      << ") has area " << 0.5 * twice_area
                       << " m^2; expected counter-clockwise seen from +z and not degenerate");
   }
   for (Index i = 0; i < n; ++i) clamped[i] = clamped[i] ? 1 : 0;

@@ -26,10 +26,10 @@ inline constexpr const char* dof_layout = "u,v,w,beta_x,beta_y";
 
 /// Isotropic elastic plate of uniform thickness.
 struct PlateMaterial {
-  double youngs_modulus = 0;   ///< E (Pa)
-  double poisson_ratio = 0;    ///< nu (1)
-  double density = 0;          ///< rho (kg/m^3)
-  double thickness = 0;        ///< h (m)
+  double youngs_modulus = 0;        ///< E (Pa)
+  double poisson_ratio = 0;         ///< nu (1)
+  double density = 0;               ///< rho (kg/m^3)
+  double thickness = 0;             ///< h (m)
   double shear_factor = 5.0 / 6.0;  ///< k of the transverse shear stiffness k G h (1)
 
   /// Fails (Exit::bad_input) unless E, rho, h > 0, -1 < nu < 0.5 and k > 0; `where` names the source.

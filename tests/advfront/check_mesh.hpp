@@ -59,7 +59,8 @@ inline Summary check_valid(const MeshResult& r, const Surface& input_outward, in
   std::map<std::array<int, 3>, std::array<int, 3>> boundary;
   for (const auto& [k, e] : faces) {
     BOOST_REQUIRE(e.first == 1 || e.first == 2);
-    if (e.first == 2) ++s.interior_faces;
+    if (e.first == 2)
+      ++s.interior_faces;
     else {
       ++s.boundary_faces;
       boundary[k] = e.second;
@@ -80,8 +81,8 @@ inline Summary check_valid(const MeshResult& r, const Surface& input_outward, in
   for (Eigen::Index i = 0; i < input_outward.nodes.rows(); ++i)
     BOOST_REQUIRE(x[i] == Eigen::Vector3d(input_outward.nodes.row(i).transpose()));
   // Euler characteristic of the domain: a ball with `inner_bodies` cavities has chi = 1 + bodies.
-  const long chi = static_cast<long>(x.size()) - static_cast<long>(edges.size()) +
-                   static_cast<long>(faces.size()) - static_cast<long>(tets.size());
+  const long chi = static_cast<long>(x.size()) - static_cast<long>(edges.size()) + static_cast<long>(faces.size()) -
+                   static_cast<long>(tets.size());
   BOOST_CHECK_EQUAL(chi, 1 + inner_bodies);
   // The mesher's own edge and face lists agree with these counts.
   BOOST_CHECK_EQUAL(r.topology.edges.size(), edges.size());

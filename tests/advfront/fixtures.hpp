@@ -65,11 +65,21 @@ inline void add_box(Builder& b, std::array<double, 3> lo, std::array<double, 3> 
           // Alternate the diagonal for a less directional triangulation.
           const bool diag = (i + j) % 2 == 0;
           if (side) {
-            if (diag) { b.tri(a, c, d, tag); b.tri(a, d, e, tag); }
-            else { b.tri(a, c, e, tag); b.tri(c, d, e, tag); }
+            if (diag) {
+              b.tri(a, c, d, tag);
+              b.tri(a, d, e, tag);
+            } else {
+              b.tri(a, c, e, tag);
+              b.tri(c, d, e, tag);
+            }
           } else {
-            if (diag) { b.tri(a, d, c, tag); b.tri(a, e, d, tag); }
-            else { b.tri(a, e, c, tag); b.tri(c, e, d, tag); }
+            if (diag) {
+              b.tri(a, d, c, tag);
+              b.tri(a, e, d, tag);
+            } else {
+              b.tri(a, e, c, tag);
+              b.tri(c, e, d, tag);
+            }
           }
         }
     }
@@ -84,11 +94,12 @@ inline Surface cube(double h) {
 /// Icosphere of radius r at c, subdivided `level` times, normals into the sphere (tag 1).
 inline void add_sphere(Builder& b, std::array<double, 3> c, double r, int level) {
   const double p = (1 + std::sqrt(5.0)) / 2;
-  std::vector<std::array<double, 3>> v = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
-                                          {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
-  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                       {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                                       {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<std::array<double, 3>> v = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+                                          {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   auto unit = [](std::array<double, 3> a) {
     const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     return std::array<double, 3>{a[0] / n, a[1] / n, a[2] / n};
@@ -158,9 +169,12 @@ inline Surface plate_in_box(int nx, int ny, double tc, double h_box) {
       const int a = up(i, j), c = up(i + 1, j), d = lo(i + 1, j), e = lo(i, j);
       // Normal into the plate: +y at j = 0, -y at j = ny.
       std::vector<std::array<int, 3>> t;
-      if (i == 0) t = {{a, c, d}};
-      else if (i + 1 == nx) t = {{a, c, e}};
-      else t = {{a, c, d}, {a, d, e}};
+      if (i == 0)
+        t = {{a, c, d}};
+      else if (i + 1 == nx)
+        t = {{a, c, e}};
+      else
+        t = {{a, c, d}, {a, d, e}};
       for (auto q : t) {
         if (side) std::swap(q[1], q[2]);
         b.tri(q[0], q[1], q[2], 1);

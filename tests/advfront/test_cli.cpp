@@ -127,7 +127,8 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_no_mesh) {
   BOOST_CHECK(r.out.find("del.modes") != std::string::npos || r.out.find("schema") != std::string::npos);
   // Too many nodes for the stated limit.
   del::advfront::write_medit(fixtures::cube(0.1), d.file("cube.mesh"));
-  r = capture_program(advfront + "--surface " + d.file("cube.mesh") + " --max-nodes 100 -o " + d.file("mesh.h5") + " 2>&1");
+  r = capture_program(advfront + "--surface " + d.file("cube.mesh") + " --max-nodes 100 -o " + d.file("mesh.h5") +
+                      " 2>&1");
   BOOST_CHECK_EQUAL(r.status, 3);
   BOOST_CHECK(r.out.find("--max-nodes") != std::string::npos);
   BOOST_CHECK(!fs::exists(d.file("mesh.h5")));
@@ -138,8 +139,10 @@ BOOST_AUTO_TEST_CASE(paranoid_checks_change_no_mesh) {
   // nothing and the mesh is the same.
   TempDir d("advfront-paranoid");
   del::advfront::write_medit(fixtures::sphere_in_box(0.5, 1), d.file("box.mesh"));
-  const auto plain = capture_program(advfront + "--surface " + d.file("box.mesh") + " -o " + d.file("plain.h5") + " 2>&1");
-  const auto paranoid = capture_program(advfront + "--surface " + d.file("box.mesh") + " --paranoid -o " + d.file("paranoid.h5") + " 2>&1");
+  const auto plain =
+      capture_program(advfront + "--surface " + d.file("box.mesh") + " -o " + d.file("plain.h5") + " 2>&1");
+  const auto paranoid = capture_program(advfront + "--surface " + d.file("box.mesh") + " --paranoid -o " +
+                                        d.file("paranoid.h5") + " 2>&1");
   BOOST_REQUIRE_EQUAL(plain.status, 0);
   BOOST_REQUIRE_EQUAL(paranoid.status, 0);
   del::io::InputFile a(d.file("plain.h5"), del::io::schema::mesh), b(d.file("paranoid.h5"), del::io::schema::mesh);
@@ -153,7 +156,8 @@ BOOST_AUTO_TEST_CASE(sizes_given_must_be_positive) {
   TempDir d;
   del::advfront::write_medit(fixtures::cube(0.5), d.file("cube.mesh"));
   for (const std::string bad : {"--growth 0", "--growth -0.2", "--h-max 0"}) {
-    const auto r = capture_program(advfront + "--surface " + d.file("cube.mesh") + " " + bad + " -o " + d.file("mesh.h5") + " 2>&1");
+    const auto r = capture_program(advfront + "--surface " + d.file("cube.mesh") + " " + bad + " -o " +
+                                   d.file("mesh.h5") + " 2>&1");
     BOOST_CHECK_EQUAL(r.status, 3);
     BOOST_CHECK_MESSAGE(r.out.find(bad.substr(0, bad.find(' '))) != std::string::npos, r.out);
     BOOST_CHECK(!fs::exists(d.file("mesh.h5")));

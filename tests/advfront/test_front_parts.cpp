@@ -61,7 +61,7 @@ BOOST_AUTO_TEST_CASE(front_starts_as_the_reversed_surface) {
     BOOST_CHECK_GT(orient3d(f.x()[v[0]], f.x()[v[1]], f.x()[v[2]], mid), 0);
     BOOST_CHECK_EQUAL(f.find_face(v[0], v[1], v[2]), t);
     BOOST_CHECK_EQUAL(f.find_face(v[2], v[1], v[0]), t);  // either orientation
-    BOOST_CHECK_EQUAL(f.tet_behind(t), -1);              // an input face has nothing behind it
+    BOOST_CHECK_EQUAL(f.tet_behind(t), -1);               // an input face has nothing behind it
   }
   BOOST_CHECK_EQUAL(f.pocket_of(0).size(), 12u);  // the closed cube is one pocket
   BOOST_CHECK(!f.queue_empty());
@@ -158,9 +158,9 @@ BOOST_AUTO_TEST_CASE(candidate_check_names_its_reasons) {
     f.unstage_point();
     return why;
   };
-  BOOST_CHECK(!try_point({c.x(), c.y(), 0.5}));                                       // into the middle
-  BOOST_CHECK(try_point({c.x(), c.y(), -0.2}) == Reject::not_positive);               // below the floor
-  BOOST_CHECK(try_point({c.x(), c.y(), 0.95}) == Reject::point_near_face);            // under the ceiling
+  BOOST_CHECK(!try_point({c.x(), c.y(), 0.5}));                             // into the middle
+  BOOST_CHECK(try_point({c.x(), c.y(), -0.2}) == Reject::not_positive);     // below the floor
+  BOOST_CHECK(try_point({c.x(), c.y(), 0.95}) == Reject::point_near_face);  // under the ceiling
   // Through the ceiling: its edges cross the ceiling's faces (or the ceiling's edges its
   // faces, by the order the faces are met).
   const auto through = try_point({c.x(), c.y(), 1.3});

@@ -84,7 +84,8 @@ BOOST_AUTO_TEST_CASE(thin_plate_with_sharp_edges) {
   const MeshResult r = run(s, &oriented);
   const auto sum = checks::check_valid(r, oriented, 1);
   BOOST_CHECK_CLOSE_FRACTION(sum.volume, fixtures::signed_volume(oriented), 1e-10);
-  BOOST_CHECK_CLOSE_FRACTION(sum.volume, 3.0 * 1.5 * 2.0 - (3.0 * 1.5 * 2.0 - fixtures::signed_volume(oriented)), 1e-12);
+  BOOST_CHECK_CLOSE_FRACTION(sum.volume, 3.0 * 1.5 * 2.0 - (3.0 * 1.5 * 2.0 - fixtures::signed_volume(oriented)),
+                             1e-12);
   // The skins are 2 % thick and meet at sharp edges, and the caps are strips as thin as the
   // section (triangles 0.1 long and at most 0.04 high; next to the sharp edges 0.0144 high,
   // angles of 8 deg): cells there are squeezed by the input, so the bounds are looser than for

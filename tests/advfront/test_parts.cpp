@@ -78,7 +78,9 @@ void check_octree_against_brute_force(double offset) {
         const bool returned = k < got.size() && got[k] == i;
         if (returned) ++k;
         if (in[i] && gap <= 0) BOOST_REQUIRE_MESSAGE(returned, "ball " << i << " meets the box but is not returned");
-        if (returned) BOOST_REQUIRE_MESSAGE(in[i] && gap < 1e-6 * (1 + offset), "ball " << i << " returned, stored " << int(in[i]) << ", gap " << gap);
+        if (returned)
+          BOOST_REQUIRE_MESSAGE(in[i] && gap < 1e-6 * (1 + offset),
+                                "ball " << i << " returned, stored " << int(in[i]) << ", gap " << gap);
       }
       BOOST_REQUIRE(k == got.size());
     }
@@ -288,8 +290,8 @@ BOOST_AUTO_TEST_CASE(smoothing_centres_the_node_of_an_octahedron) {
   // The 8 cells joining the faces of the octahedron +-e_i to a free node: by symmetry the sum
   // of inverse mean ratios is smallest with the node at the centre (all 8 cells then have
   // mean ratio 12 (3 * 1/6)^(2/3) / (3 + 3 * 2) = 0.840).
-  std::vector<Vec3> x{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1),
-                      Vec3(0.3, -0.2, 0.1)};
+  std::vector<Vec3> x{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0),       Vec3(0, -1, 0),
+                      Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(0.3, -0.2, 0.1)};
   std::vector<Cell> cells;
   for (int sx : {0, 1})
     for (int sy : {2, 3})

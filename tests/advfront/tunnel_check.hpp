@@ -28,9 +28,11 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
   TempDir d("advfront-tunnel");
   const std::string bin = DEL_BIN_DIR;
   BOOST_REQUIRE_EQUAL(del::test::run_program(bin + "/wingmesh " + std::string(DEL_SOURCE_DIR) + "/data/wings/" + model +
-                         ".toml --resolution " + wing_res + " -q -o " + d.file("wing.h5")), 0);
-  BOOST_REQUIRE_EQUAL(del::test::run_program(bin + "/advfront " + d.file("wing.h5") + " --resolution " + mesh_res + " -o " + d.file("mesh.h5") + " > " +
-                         d.file("log.txt") + " 2>&1"), 0);
+                                             ".toml --resolution " + wing_res + " -q -o " + d.file("wing.h5")),
+                      0);
+  BOOST_REQUIRE_EQUAL(del::test::run_program(bin + "/advfront " + d.file("wing.h5") + " --resolution " + mesh_res +
+                                             " -o " + d.file("mesh.h5") + " > " + d.file("log.txt") + " 2>&1"),
+                      0);
   del::io::InputFile wing(d.file("wing.h5"), del::io::schema::wing);
   del::io::InputFile mesh(d.file("mesh.h5"), del::io::schema::mesh);
   mesh.require_made_from("wing", wing);
@@ -80,7 +82,8 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
     double m[3][3];
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) m[i][k] = P[i + 1][k] - P[0][k];
-    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     BOOST_REQUIRE_GT(det, 0.0);
     vol += det / 6.0;
@@ -101,7 +104,8 @@ inline void check_wing(const std::string& model, double semispan_chords, const s
   }
   BOOST_CHECK_EQUAL(boundary, static_cast<long>(bf.size() / 3));
   BOOST_CHECK(std::all_of(used.begin(), used.end(), [](int u) { return u; }));
-  const long chi = static_cast<long>(nn) - static_cast<long>(edges.size()) + static_cast<long>(faces.size()) - static_cast<long>(nt);
+  const long chi =
+      static_cast<long>(nn) - static_cast<long>(edges.size()) + static_cast<long>(faces.size()) - static_cast<long>(nt);
   BOOST_CHECK_EQUAL(chi, 1);
   // Quality: the mesh quality goals of docs/verification.md, Netgen's class: 1st percentile of the per-cell minimum
   // dihedral at least 25 deg, mean radius ratio at least 0.80, and no cell under 10 deg (none

@@ -47,14 +47,15 @@ BOOST_AUTO_TEST_CASE(tiny_run_history_and_neutral_verdict) {
   const std::string hist = out + "/history.h5";
   const auto h = h5::File::open_read(hist);
   const auto cols = h.root().read_strings("series_columns");
-  const std::vector<std::string> documented = {"time", "step", "dt", "tip_le_u", "tip_le_v", "tip_le_w", "tip_te_u",
-                                               "tip_te_v", "tip_te_w", "tip_plunge", "tip_pitch", "kinetic_energy",
-                                               "strain_energy", "external_work"};
+  const std::vector<std::string> documented = {
+      "time",     "step",     "dt",         "tip_le_u",  "tip_le_v",       "tip_le_w",      "tip_te_u",
+      "tip_te_v", "tip_te_w", "tip_plunge", "tip_pitch", "kinetic_energy", "strain_energy", "external_work"};
   BOOST_TEST(cols == documented, boost::test_tools::per_element());
   BOOST_TEST(h.root().attr_double("first_bending_hz") > 0);
   BOOST_TEST(h.root().attr_string("schema").rfind("del.history/", 0) == 0);
   BOOST_TEST(run("modal-ke -q " + hist + " " + f.modes + " -o " + (f.dir / "mke.h5").string() + " --modes 4") == 0);
-  BOOST_TEST(run("classify -q " + hist + " " + (f.dir / "mke.h5").string() + " -o " + (f.dir / "verdict.json").string()) == 0);
+  BOOST_TEST(
+      run("classify -q " + hist + " " + (f.dir / "mke.h5").string() + " -o " + (f.dir / "verdict.json").string()) == 0);
   std::ifstream v(f.dir / "verdict.json");
   const std::string text((std::istreambuf_iterator<char>(v)), std::istreambuf_iterator<char>());
   BOOST_TEST_MESSAGE("verdict: " << text.substr(0, 200));
@@ -70,15 +71,15 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3) {
   BOOST_TEST(last_error().find("5Z") != std::string::npos, last_error());
   BOOST_TEST(run("delrun -q --structure-only " + f.wing + " " + f.modes + base + " --safety 2") == 3);
   BOOST_TEST(run("delrun -q --structure-only " + f.wing + " " + f.modes + base + " --kick-velocity -1") == 3);
-  BOOST_TEST(run("delrun -q " + f.wing + " " + f.modes + base) == 3);  // no mode chosen
+  BOOST_TEST(run("delrun -q " + f.wing + " " + f.modes + base) == 3);                   // no mode chosen
   BOOST_TEST(run("delrun -q --structure-only " + f.modes + " " + f.wing + base) == 3);  // swapped schemas
 }
 
 BOOST_AUTO_TEST_CASE(sigterm_stops_with_exit_4_and_a_readable_history) {
   const auto& f = files();
   const std::string out = (f.dir / "stopped").string();
-  test::ChildProcess delrun(std::string(DEL_BIN_DIR) + "/delrun -q --structure-only " + f.wing + " " + f.modes + " -o " + out +
-                            " --cycles 100000");
+  test::ChildProcess delrun(std::string(DEL_BIN_DIR) + "/delrun -q --structure-only " + f.wing + " " + f.modes +
+                            " -o " + out + " --cycles 100000");
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   delrun.send(SIGTERM);
   const test::ProcessStatus status = delrun.wait();

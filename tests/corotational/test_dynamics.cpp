@@ -43,8 +43,8 @@ struct FreeVibration {
 };
 
 FreeVibration free_vibration(const structure::PlateMesh& mesh, const structure::PlateMaterial& mat,
-                             const structure::PlateModes& modes, int mode, double eta_dot, int half_periods,
-                             double dt, double duration = 0, const MassScaling& scaling = remedy) {
+                             const structure::PlateModes& modes, int mode, double eta_dot, int half_periods, double dt,
+                             double duration = 0, const MassScaling& scaling = remedy) {
   const CorotationalPlate plate(mesh, mat);
   ExplicitDynamics dyn(plate, scaled_mass(mesh, mat, scaling));
   PlateState s = dyn.rest();
@@ -61,8 +61,7 @@ FreeVibration free_vibration(const structure::PlateMesh& mesh, const structure::
     dyn.step(s, dt, {}, e);
     ++out.steps;
     const double eta = mphi.dot(s.q);
-    if (out.steps > 1 && eta_prev * eta < 0)
-      crossings.push_back(t_prev + dt * eta_prev / (eta_prev - eta));
+    if (out.steps > 1 && eta_prev * eta < 0) crossings.push_back(t_prev + dt * eta_prev / (eta_prev - eta));
     eta_prev = eta;
     t_prev = s.time;
     out.energy_drift = std::max(out.energy_drift, std::abs((e.kinetic + e.strain) / e0 - 1));
@@ -101,9 +100,10 @@ BOOST_AUTO_TEST_CASE(stable_step_remedy_keeps_the_first_eight_frequencies) {
   const auto m1 = scaled_mass(mesh, mat, {}), m2 = scaled_mass(mesh, mat, remedy_in_plane);
   const auto l1 = highest_frequencies(k0, m1, dofs), l2 = highest_frequencies(k0, m2, dofs);
   const Eigen::VectorXd f1 = frequencies(mesh, mat, m1, 8), f2 = frequencies(mesh, mat, m2, 8);
-  BOOST_TEST_MESSAGE("FX-35 4 mm 12x12: physical omega_max in-plane " << l1.in_plane << ", out-of-plane "
-                     << l1.out_of_plane << " rad/s -> dt " << stable_step(l1.max()) << " s; remedy: " << l2.in_plane
-                     << ", " << l2.out_of_plane << " -> dt " << stable_step(l2.max()) << " s");
+  BOOST_TEST_MESSAGE("FX-35 4 mm 12x12: physical omega_max in-plane "
+                     << l1.in_plane << ", out-of-plane " << l1.out_of_plane << " rad/s -> dt " << stable_step(l1.max())
+                     << " s; remedy: " << l2.in_plane << ", " << l2.out_of_plane << " -> dt " << stable_step(l2.max())
+                     << " s");
   BOOST_TEST_MESSAGE("first eight (Hz) physical: " << f1.transpose());
   BOOST_TEST_MESSAGE("first eight (Hz) remedy:   " << f2.transpose());
   BOOST_TEST_MESSAGE("relative change:           " << (f2.cwiseQuotient(f1).array() - 1).matrix().transpose());
@@ -114,7 +114,8 @@ BOOST_AUTO_TEST_CASE(stable_step_remedy_keeps_the_first_eight_frequencies) {
   const auto l3 = highest_frequencies(k0, m3, dofs);
   const Eigen::VectorXd f3 = frequencies(mesh, mat, m3, 8);
   BOOST_TEST_MESSAGE("rotary x6 only: omega_max " << l3.in_plane << ", " << l3.out_of_plane << " -> dt "
-                     << stable_step(l3.max()) << " s; change " << (f3.cwiseQuotient(f1).array() - 1).matrix().transpose());
+                                                  << stable_step(l3.max()) << " s; change "
+                                                  << (f3.cwiseQuotient(f1).array() - 1).matrix().transpose());
   BOOST_TEST(((f3.cwiseQuotient(f1).array() - 1).abs() < 1e-3).all());
   BOOST_TEST(l3.out_of_plane < l3.in_plane);
 }
@@ -130,14 +131,15 @@ BOOST_AUTO_TEST_CASE(small_amplitude_frequencies_match_the_linear_modes) {
   const auto dofs = structure::DofMap::clamped(mesh);
   // With the in-plane mass scaled too (linear bending modes do not involve it; it doubles the step
   // and halves this test's run time).
-  const double dt = stable_step(highest_frequencies(structure::assemble_stiffness(mesh, mat),
-                                                    scaled_mass(mesh, mat, remedy_in_plane), dofs).max());
+  const double dt = stable_step(
+      highest_frequencies(structure::assemble_stiffness(mesh, mat), scaled_mass(mesh, mat, remedy_in_plane), dofs)
+          .max());
   for (int k = 0; k < 4; ++k) {
     const auto r = free_vibration(mesh, mat, modes, k, 1e-4, 4, dt, 0, remedy_in_plane);
-    BOOST_TEST_MESSAGE("mode " << k + 1 << ": linear " << modes.frequency(k) << " Hz, nonlinear plate " << r.frequency_hz
-                               << " Hz (" << 100 * (r.frequency_hz / modes.frequency(k) - 1) << " %), dt " << dt
-                               << " s, " << r.steps << " steps in " << r.seconds << " s, peak |w| " << r.peak_tip
-                               << " m, energy drift " << r.energy_drift);
+    BOOST_TEST_MESSAGE("mode " << k + 1 << ": linear " << modes.frequency(k) << " Hz, nonlinear plate "
+                               << r.frequency_hz << " Hz (" << 100 * (r.frequency_hz / modes.frequency(k) - 1)
+                               << " %), dt " << dt << " s, " << r.steps << " steps in " << r.seconds << " s, peak |w| "
+                               << r.peak_tip << " m, energy drift " << r.energy_drift);
     BOOST_TEST(std::abs(r.frequency_hz / modes.frequency(k) - 1) < 5e-3);
   }
 }
@@ -153,7 +155,7 @@ BOOST_AUTO_TEST_CASE(energy_is_conserved_at_the_coupled_step) {
   const auto modes = structure::plate_modes(mesh, mat, 1);
   const auto r = free_vibration(mesh, mat, modes, 0, 0.05, 0, 1e-5, 10 / modes.frequency(0));
   BOOST_TEST_MESSAGE("energy over 10 periods at dt 1e-5 s: max relative drift " << r.energy_drift << " (" << r.steps
-                     << " steps, " << r.seconds << " s)");
+                                                                                << " steps, " << r.seconds << " s)");
   BOOST_TEST(r.energy_drift < 1e-7);
 }
 
@@ -172,8 +174,8 @@ BOOST_AUTO_TEST_CASE(large_amplitude_first_bending_hardens) {
   const auto modes = structure::plate_modes(mesh, mat, 1);
   const auto dofs = structure::DofMap::clamped(mesh);
   const MassScaling rotary_only = remedy;
-  const double dt = stable_step(highest_frequencies(structure::assemble_stiffness(mesh, mat),
-                                                    scaled_mass(mesh, mat, rotary_only), dofs).max());
+  const double dt = stable_step(
+      highest_frequencies(structure::assemble_stiffness(mesh, mat), scaled_mass(mesh, mat, rotary_only), dofs).max());
   const auto small = free_vibration(mesh, mat, modes, 0, 1e-4, 5, dt, 0, rotary_only);
   // eta_dot for a tip amplitude A: |w_tip| = A at eta = eta_dot/omega.
   double wmax = 0;
@@ -181,8 +183,9 @@ BOOST_AUTO_TEST_CASE(large_amplitude_first_bending_hardens) {
   const double eta_dot = 0.12 / wmax * modes.omega(0);
   const auto large = free_vibration(mesh, mat, modes, 0, eta_dot, 5, dt, 0, rotary_only);
   const auto large_scaled = free_vibration(mesh, mat, modes, 0, eta_dot, 5, dt, 0, remedy_in_plane);
-  BOOST_TEST_MESSAGE("1B small amplitude " << small.frequency_hz << " Hz; tip amplitude " << large.peak_tip << " m: "
-                     << large.frequency_hz << " Hz (" << 100 * (large.frequency_hz / small.frequency_hz - 1)
+  BOOST_TEST_MESSAGE("1B small amplitude "
+                     << small.frequency_hz << " Hz; tip amplitude " << large.peak_tip << " m: " << large.frequency_hz
+                     << " Hz (" << 100 * (large.frequency_hz / small.frequency_hz - 1)
                      << " %); with in-plane mass x16: " << large_scaled.frequency_hz << " Hz ("
                      << 100 * (large_scaled.frequency_hz / small.frequency_hz - 1) << " %); energy drift "
                      << large.energy_drift);
@@ -250,9 +253,10 @@ BOOST_AUTO_TEST_CASE(selective_in_plane_mass_lifts_the_membrane_limit_and_keeps_
     const auto m_rot = scaled_mass(mesh, mat, remedy), m_sel = scaled_mass(mesh, mat, selective);
     const auto l_rot = highest_frequencies(k0, m_rot, dofs), l_sel = highest_frequencies(k0, m_sel, dofs);
     const Eigen::VectorXd f_rot = frequencies(mesh, mat, m_rot, 8), f_sel = frequencies(mesh, mat, m_sel, 8);
-    BOOST_TEST_MESSAGE("FX-35 12x12 omega_max in-plane / out-of-plane (rad/s): rotary x6 " << l_rot.in_plane << " / "
-                       << l_rot.out_of_plane << " -> dt " << stable_step(l_rot.max()) << " s; + selective 2.5 "
-                       << l_sel.in_plane << " / " << l_sel.out_of_plane << " -> dt " << stable_step(l_sel.max()) << " s");
+    BOOST_TEST_MESSAGE("FX-35 12x12 omega_max in-plane / out-of-plane (rad/s): rotary x6 "
+                       << l_rot.in_plane << " / " << l_rot.out_of_plane << " -> dt " << stable_step(l_rot.max())
+                       << " s; + selective 2.5 " << l_sel.in_plane << " / " << l_sel.out_of_plane << " -> dt "
+                       << stable_step(l_sel.max()) << " s");
     BOOST_TEST_MESSAGE("first eight, relative change from rotary x6: "
                        << (f_sel.cwiseQuotient(f_rot).array() - 1).matrix().transpose());
     BOOST_TEST(l_sel.in_plane < l_sel.out_of_plane);
@@ -272,12 +276,12 @@ BOOST_AUTO_TEST_CASE(selective_in_plane_mass_lifts_the_membrane_limit_and_keeps_
   const auto small = free_vibration(mesh, mat, modes, 0, 1e-4, 5, dt_sel, 0, selective);
   const auto large_rot = free_vibration(mesh, mat, modes, 0, eta_dot, 5, dt_rot, 0, remedy);
   const auto large_sel = free_vibration(mesh, mat, modes, 0, eta_dot, 5, dt_sel, 0, selective);
-  BOOST_TEST_MESSAGE("FX-35 4x4 1B: small amplitude " << small.frequency_hz << " Hz (linear " << modes.frequency(0)
-                     << "); tip " << large_rot.peak_tip << " m: rotary x6 " << large_rot.frequency_hz << " Hz (dt "
-                     << dt_rot << " s, " << large_rot.steps << " steps), + selective " << large_sel.frequency_hz
-                     << " Hz (dt " << dt_sel << " s, " << large_sel.steps << " steps): "
-                     << 100 * (large_sel.frequency_hz / large_rot.frequency_hz - 1) << " %; hardening "
-                     << 100 * (large_rot.frequency_hz / modes.frequency(0) - 1) << " % vs "
+  BOOST_TEST_MESSAGE("FX-35 4x4 1B: small amplitude "
+                     << small.frequency_hz << " Hz (linear " << modes.frequency(0) << "); tip " << large_rot.peak_tip
+                     << " m: rotary x6 " << large_rot.frequency_hz << " Hz (dt " << dt_rot << " s, " << large_rot.steps
+                     << " steps), + selective " << large_sel.frequency_hz << " Hz (dt " << dt_sel << " s, "
+                     << large_sel.steps << " steps): " << 100 * (large_sel.frequency_hz / large_rot.frequency_hz - 1)
+                     << " %; hardening " << 100 * (large_rot.frequency_hz / modes.frequency(0) - 1) << " % vs "
                      << 100 * (large_sel.frequency_hz / small.frequency_hz - 1) << " %; energy drift "
                      << large_sel.energy_drift);
   BOOST_TEST(std::abs(small.frequency_hz / modes.frequency(0) - 1) < 1e-3);

@@ -27,8 +27,8 @@ Eigen::VectorXd deformed_state(const structure::PlateMesh& mesh) {
   const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   for (Index i = 0; i < mesh.n_nodes(); ++i) {
     const double x = mesh.nodes(i, 0), y = mesh.nodes(i, 1);
-    Eigen::Vector3d X(x, y, 0), disp(0.01 * x * y + 1e-3 * u(rng), 0.02 * y * y + 1e-3 * u(rng),
-                                     0.15 * y * y + 0.05 * x * y + 1e-3 * u(rng));
+    Eigen::Vector3d X(x, y, 0),
+        disp(0.01 * x * y + 1e-3 * u(rng), 0.02 * y * y + 1e-3 * u(rng), 0.15 * y * y + 0.05 * x * y + 1e-3 * u(rng));
     q.segment<3>(5 * i) = Q * (X + disp) - X;
     const Eigen::Vector3d n0(-0.3 * y - 0.05 * y + 0.02 * u(rng), -0.05 * x - 0.3 * y + 0.02 * u(rng), 1.0);
     q.segment<2>(5 * i + 3) = beta_of_director((Q * n0).normalized());
@@ -41,8 +41,8 @@ Eigen::VectorXd deformed_state(const structure::PlateMesh& mesh) {
 BOOST_AUTO_TEST_CASE(director_round_trip_and_jacobian) {
   // beta_of_director inverts director() (both the Rodrigues rotation of e_z), and the analytic
   // Jacobians match central differences (step 1e-6: truncation ~1e-12, round-off ~1e-10).
-  for (const Eigen::Vector2d& b : {Eigen::Vector2d(0.3, -0.7), Eigen::Vector2d(1e-5, 2e-5), Eigen::Vector2d(0, 0),
-                                  Eigen::Vector2d(1.1, 0.2)}) {
+  for (const Eigen::Vector2d& b :
+       {Eigen::Vector2d(0.3, -0.7), Eigen::Vector2d(1e-5, 2e-5), Eigen::Vector2d(0, 0), Eigen::Vector2d(1.1, 0.2)}) {
     Eigen::Vector3d d;
     Eigen::Matrix<double, 3, 2> jac;
     director<double>(b(0), b(1), d, jac);
@@ -78,7 +78,8 @@ BOOST_AUTO_TEST_CASE(rigid_rotation_of_60_degrees_gives_zero_force) {
   // (1e-14 of the scale), while any strain from the rigid motion would show at the 1e7 level.
   const auto mesh = structure::testing::rectangle(0.8, 1.2, 6, 8, false);
   const CorotationalPlate plate(mesh, aluminium(0.004));
-  const Eigen::Matrix3d Q = Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d Q =
+      Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   const Eigen::VectorXd q = rigid_motion(mesh, Q, Eigen::Vector3d(0.2, -0.1, 0.5));
   Eigen::VectorXd f;
   const double U = plate.internal_force(q, f);

@@ -67,7 +67,8 @@ BOOST_AUTO_TEST_CASE(selective_mass_keeps_the_large_amplitude_first_bending_of_t
   // rotary remedy's < 0.07 % and the scheme's phase error).
   const test::TempDir dir("selective_long");
   const std::string wing = dir.file("wing.h5");
-  const std::string cmd = std::string(DEL_BIN_DIR) + "/wingmesh -q " + DEL_SOURCE_DIR + "/data/wings/fx35-tdt.toml -o " + wing;
+  const std::string cmd =
+      std::string(DEL_BIN_DIR) + "/wingmesh -q " + DEL_SOURCE_DIR + "/data/wings/fx35-tdt.toml -o " + wing;
   BOOST_REQUIRE(test::run_program(cmd) == 0);
   const io::InputFile file(wing, del::io::schema::wing);
   const structure::Plate plate = structure::read_plate(file);
@@ -76,8 +77,9 @@ BOOST_AUTO_TEST_CASE(selective_mass_keeps_the_large_amplitude_first_bending_of_t
   const Result small = first_bending(plate, modes, 3e-3, selective);
   const Result large_rot = first_bending(plate, modes, 4.7, rotary);
   const Result large_sel = first_bending(plate, modes, 4.7, selective);
-  BOOST_TEST_MESSAGE("FX-35 default plate (" << plate.mesh.n_nodes() << " nodes): 1B linear " << modes.frequency(0)
-                     << " Hz, small amplitude " << small.frequency_hz << " Hz; tip " << large_rot.peak << " m: rotary x6 "
+  BOOST_TEST_MESSAGE("FX-35 default plate ("
+                     << plate.mesh.n_nodes() << " nodes): 1B linear " << modes.frequency(0) << " Hz, small amplitude "
+                     << small.frequency_hz << " Hz; tip " << large_rot.peak << " m: rotary x6 "
                      << large_rot.frequency_hz << " Hz, + selective 2.5 " << large_sel.frequency_hz << " Hz ("
                      << 100 * (large_sel.frequency_hz / large_rot.frequency_hz - 1) << " %), energy drift "
                      << large_sel.drift);

@@ -50,8 +50,8 @@ void check_strip(int n_length, int n_width) {
       U -= pt.q(5 * i + 1) / static_cast<double>(tip.size());
     }
     BOOST_TEST_MESSAGE(n_length << " x " << n_width << " x 2 triangles, P/Pmax = " << ref.factor << ": W = " << W
-                                << " (ref " << ref.W << ", " << 100 * (W / ref.W - 1) << " %), -U = " << U
-                                << " (ref " << ref.U << ", " << 100 * (U / ref.U - 1) << " %), Newton iterations "
+                                << " (ref " << ref.W << ", " << 100 * (W / ref.W - 1) << " %), -U = " << U << " (ref "
+                                << ref.U << ", " << 100 * (U / ref.U - 1) << " %), Newton iterations "
                                 << pt.iterations);
     // docs/verification.md: W within 1 %, U within 2 % (the table's 4 digits and the mesh's
     // discretisation error, measured below 0.5 % at 16 cells).

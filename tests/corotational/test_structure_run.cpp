@@ -123,6 +123,7 @@ BOOST_AUTO_TEST_CASE(static_tip_load_start_is_released_from_equilibrium) {
   BOOST_TEST(rows[col("kinetic_energy")] == 0);
   BOOST_TEST(rows[col("tip_plunge")] > 0);
   double min_plunge = 1e300;
-  for (std::size_t r = 0; r < rows.size() / nc; ++r) min_plunge = std::min(min_plunge, rows[r * nc + col("tip_plunge")]);
+  for (std::size_t r = 0; r < rows.size() / nc; ++r)
+    min_plunge = std::min(min_plunge, rows[r * nc + col("tip_plunge")]);
   BOOST_TEST(min_plunge < 0);  // swings through the flat state
 }

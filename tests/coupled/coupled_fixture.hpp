@@ -35,7 +35,8 @@ struct Chain {
     require(bin + "/advfront " + wing + " --resolution tiny -q -o " + mesh, "advfront");
     require(bin + "/modes " + wing + " -q -o " + modes, "modes");
     const std::string run = (dir / "steady").string();
-    require(bin + "/delrun " + mesh + " " + wing + " --steady --residual-drop 1e-4 --max-steps 2000" + conditions + "-q -o " + run,
+    require(bin + "/delrun " + mesh + " " + wing + " --steady --residual-drop 1e-4 --max-steps 2000" + conditions +
+                "-q -o " + run,
             "delrun --steady");
     steady = run + "/flow.h5";
   }
@@ -44,7 +45,8 @@ struct Chain {
 
   /// "delrun mesh wing modes <conditions> --start-flow steady -q"
   [[nodiscard]] std::string coupled() const {
-    return bin + "/delrun " + mesh + " " + wing + " " + modes + conditions + "--start-flow " + steady + " -q --no-plot ";
+    return bin + "/delrun " + mesh + " " + wing + " " + modes + conditions + "--start-flow " + steady +
+           " -q --no-plot ";
   }
   [[nodiscard]] std::string run_dir(const std::string& name) const { return (dir / name).string(); }
 

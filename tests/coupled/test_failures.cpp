@@ -16,8 +16,9 @@ BOOST_AUTO_TEST_CASE(inverted_cell_stops_with_exit_1_and_a_checkpoint) {
   const std::string run = c.run_dir("inverted");
   std::string err;
   // A 100 m/s kick in first bending, nearly without air: the tip swings metres, far past the tunnel.
-  const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + " --mach 0.93 --density 1e-6 --start-flow " +
-                          c.steady + " -q --no-plot --kick-velocity 100 --cycles 0.5 -o " + run;
+  const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes +
+                          " --mach 0.93 --density 1e-6 --start-flow " + c.steady +
+                          " -q --no-plot --kick-velocity 100 --cycles 0.5 -o " + run;
   BOOST_TEST(run_program(cmd, &err) == 1);
   BOOST_TEST(err.find("inverted") != std::string::npos, err);
   BOOST_TEST(err.find(") m, volume") != std::string::npos, err);  // "cell N at (x, y, z) m, volume ..."
@@ -45,11 +46,13 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_3_and_leaves_the_run_folder_alone) {
   std::string err;
   BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--max-steps 20 -o " + run, &err) == 0, err);
   const auto before = listing(run);
-  const std::string inputs = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + " --start-flow " + c.steady + " --no-plot ";
+  const std::string inputs =
+      bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + " --start-flow " + c.steady + " --no-plot ";
   const std::string ok = " --mach 0.93 --density 0.08 ";
   // A modes.h5 of another wing: make one from a second wing file.
   const std::string wing2 = (c.dir / "wing2.h5").string(), modes2 = (c.dir / "modes2.h5").string();
-  BOOST_REQUIRE(run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + wing2) == 0);
+  BOOST_REQUIRE(
+      run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + wing2) == 0);
   BOOST_REQUIRE(run_program(bin + "/modes " + wing2 + " -q -o " + modes2) == 0);
   // A conditions file with a misspelt key (refused with the nearest valid one).
   const std::string bad_toml = (c.dir / "bad.toml").string();

@@ -46,7 +46,8 @@ const std::string& reference() {
     const Chain& c = chain();
     const std::string r = c.run_dir("uninterrupted");
     std::string err;
-    if (run_program(c.coupled() + run_args + "-o " + r, &err) != 0) throw std::runtime_error("reference run failed: " + err);
+    if (run_program(c.coupled() + run_args + "-o " + r, &err) != 0)
+      throw std::runtime_error("reference run failed: " + err);
     return r;
   }();
   return ref;
@@ -92,8 +93,11 @@ BOOST_AUTO_TEST_CASE(sigterm_and_resume_with_the_mesh_moved_every_stage) {
   const std::string ref = c.run_dir("uninterrupted-stage"), run = c.run_dir("sigterm-stage");
   std::string err;
   BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + args + "-o " + ref, &err) == 0, err);
-  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--mesh-update stage --max-steps 250 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run,
-                           &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(
+      run_program(
+          c.coupled() + "--mesh-update stage --max-steps 250 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run,
+          &err) == 0,
+      err);
   // Stopped at 250 by --max-steps: the resume starts from the end-of-run checkpoint at 250.
   BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + args + "--resume -o " + run, &err) == 0, err);
   require_same_history(ref, run);
@@ -104,7 +108,9 @@ BOOST_AUTO_TEST_CASE(damaged_newest_checkpoint_is_skipped) {
   const std::string ref = reference(), run = c.run_dir("damaged");
   std::string err;
   // A run stopped at step 300 (max-steps), with checkpoints at 100, 200, 300.
-  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--max-steps 300 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(
+      run_program(c.coupled() + "--max-steps 300 --checkpoint-every 100 --snapshots-per-cycle 40 -o " + run, &err) == 0,
+      err);
   const auto all = del::coupled::list_checkpoints(run + "/checkpoints");
   BOOST_REQUIRE_EQUAL(all.size(), 3u);
   {  // overwrite 64 bytes at each eighth of the newest one: the state arrays fill most of the
@@ -118,8 +124,8 @@ BOOST_AUTO_TEST_CASE(damaged_newest_checkpoint_is_skipped) {
       f.write(junk, sizeof junk);
     }
   }
-  const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + c.conditions + "--start-flow " + c.steady +
-                          " --no-plot " + run_args + "--resume -o " + run;
+  const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + c.conditions + "--start-flow " +
+                          c.steady + " --no-plot " + run_args + "--resume -o " + run;
   BOOST_REQUIRE_MESSAGE(run_program(cmd, &err) == 0, err);
   BOOST_TEST(err.find("skipping damaged checkpoint") != std::string::npos, err);
   require_same_history(ref, run);

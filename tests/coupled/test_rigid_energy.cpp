@@ -14,7 +14,9 @@ BOOST_AUTO_TEST_CASE(rigid_coupled_run_is_the_flow_only_run_bit_for_bit) {
   const std::string a = c.run_dir("flow-only"), b = c.run_dir("rigid");
   std::string err;
   BOOST_REQUIRE_MESSAGE(run_program(bin + "/delrun " + c.mesh + " " + c.wing + c.conditions + "--restart " + c.steady +
-                               " --max-steps 40 -q -o " + a, &err) == 0, err);
+                                        " --max-steps 40 -q -o " + a,
+                                    &err) == 0,
+                        err);
   BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--rigid --max-steps 40 -o " + b, &err) == 0, err);
   const auto wa = read_doubles(a + "/flow.h5", "flow/W"), wb = read_doubles(b + "/flow.h5", "flow/W");
   BOOST_REQUIRE_EQUAL(wa.size(), wb.size());
@@ -37,8 +39,11 @@ void work_of_the_air_equals_the_change_of_wing_energy_case(const std::string& mo
   const std::string run = c.run_dir("energy-" + mode);
   std::string err;
   // 0.3 first-bending cycles (~3000 steps): the air takes out a third of the kick's energy.
-  BOOST_REQUIRE_MESSAGE(run_program(c.coupled() + "--cycles 0.3 --kick-velocity 0.2 --snapshots-per-cycle 0 --mesh-update " + mode + " -o " + run,
-                           &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(
+      run_program(
+          c.coupled() + "--cycles 0.3 --kick-velocity 0.2 --snapshots-per-cycle 0 --mesh-update " + mode + " -o " + run,
+          &err) == 0,
+      err);
   const std::string h = run + "/history.h5";
   const auto s = read_doubles(h, "series");
   const std::size_t nc = n_columns(h), ke = column(h, "kinetic_energy"), se = column(h, "strain_energy"),

@@ -19,11 +19,16 @@ void structure_in_vacuum_is_the_structure_only_run_case(const std::string& mode)
   const std::string a = c.run_dir("vacuum-" + mode), b = c.run_dir("structure-only-" + mode);
   std::string err;
   // Density 1e-9 kg/m^3: the start flow rescaled from the steady flow at 0.08 (exact), loads ~1e-8 of those at 0.08.
-  const std::string cmd = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + " --mach 0.93 --density 1e-9 --start-flow " +
-                          c.steady + " -q --no-plot --dt 1e-5 --max-steps 400 --kick-velocity 0.5 --mesh-update " + mode + " -o " + a;
+  const std::string cmd =
+      bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes + " --mach 0.93 --density 1e-9 --start-flow " +
+      c.steady + " -q --no-plot --dt 1e-5 --max-steps 400 --kick-velocity 0.5 --mesh-update " + mode + " -o " + a;
   BOOST_REQUIRE_MESSAGE(run_program(cmd, &err) == 0, err);
-  BOOST_REQUIRE_MESSAGE(run_program(bin + "/delrun --structure-only " + c.wing + " " + c.modes + " --dt 1e-5 --duration 0.004 "
-                               "--kick-velocity 0.5 -q -o " + b, &err) == 0, err);
+  BOOST_REQUIRE_MESSAGE(run_program(bin + "/delrun --structure-only " + c.wing + " " + c.modes +
+                                        " --dt 1e-5 --duration 0.004 "
+                                        "--kick-velocity 0.5 -q -o " +
+                                        b,
+                                    &err) == 0,
+                        err);
   const auto ha = read_doubles(a + "/history.h5", "series"), hb = read_doubles(b + "/history.h5", "series");
   const std::size_t na = n_columns(a + "/history.h5"), nb = n_columns(b + "/history.h5");
   for (const char* name : {"tip_le_w", "tip_te_w", "tip_pitch"}) {
@@ -65,12 +70,15 @@ void free_stream_stays_uniform_on_the_moving_mesh_case(const std::string& mode) 
   std::string err;
   // No --start-flow: the steady start-up with the wing faces far field is the free stream itself.
   const std::string base = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes +
-                           " --mach 0.93 --density 0.08 --bc 1=far_field -q --no-plot --kick-velocity 2 --snapshots-per-cycle 0 --mesh-update " + mode + " ";
+                           " --mach 0.93 --density 0.08 --bc 1=far_field -q --no-plot --kick-velocity 2 "
+                           "--snapshots-per-cycle 0 --mesh-update " +
+                           mode + " ";
   double e[2];
   const double dt[2] = {1e-5, 0.5e-5};
   for (int k = 0; k < 2; ++k) {
     const std::string run = c.run_dir("gcl-" + mode + "-" + std::to_string(k));
-    BOOST_REQUIRE_MESSAGE(run_program(base + "--dt " + std::to_string(dt[k]) + " --duration 0.004 -o " + run, &err) == 0, err);
+    BOOST_REQUIRE_MESSAGE(
+        run_program(base + "--dt " + std::to_string(dt[k]) + " --duration 0.004 -o " + run, &err) == 0, err);
     e[k] = density_error(run + "/flow.h5", 0.08);
     const auto h = read_doubles(run + "/history.h5", "series");
     const std::size_t nc = n_columns(run + "/history.h5"), w = column(run + "/history.h5", "tip_le_w");

@@ -51,7 +51,8 @@ BOOST_AUTO_TEST_CASE(degree_eight_is_not_exact) {
   // the digits; degree 8 must show an O(1e-4) error.
   const auto& r = dunavant13();
   double s = 0;
-  for (int k = 0; k < 13; ++k) s += r.weights[static_cast<std::size_t>(k)] * std::pow(r.area_coords[static_cast<std::size_t>(k)][1], 8);
+  for (int k = 0; k < 13; ++k)
+    s += r.weights[static_cast<std::size_t>(k)] * std::pow(r.area_coords[static_cast<std::size_t>(k)][1], 8);
   s *= 0.5;
   const double exact = factorial(8) / factorial(10);
   BOOST_TEST(std::abs(s - exact) > 1e-8 * exact);

@@ -60,7 +60,8 @@ BOOST_AUTO_TEST_CASE(surface_nodes_and_quadrature_points_are_hosted_exactly) {
         const Eigen::Index t = p / 13;
         const auto& lr = coupling::dunavant13().area_coords[static_cast<std::size_t>(p % 13)];
         Eigen::Vector2d xp = Eigen::Vector2d::Zero();
-        for (int k = 0; k < 3; ++k) xp += lr[static_cast<std::size_t>(k)] * plate.nodes.row(plate.tris(t, k)).head<2>().transpose();
+        for (int k = 0; k < 3; ++k)
+          xp += lr[static_cast<std::size_t>(k)] * plate.nodes.row(plate.tris(t, k)).head<2>().transpose();
         worst_q = std::max(worst_q, (xp - q.points.row(p).transpose()).norm());
       }
       BOOST_TEST_MESSAGE(name << " " << res << ": quadrature points rebuilt to " << worst_q << " m, min L " << min_q);

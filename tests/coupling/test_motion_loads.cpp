@@ -79,8 +79,8 @@ BOOST_AUTO_TEST_CASE(hydrostatic_pressure_gives_archimedes_buoyancy) {
   }
   double moment_y = 0;  // sum x_i F_z,i: the x position of the buoyancy centre times the force
   for (Eigen::Index i = 0; i < np; ++i) moment_y += m.plate.nodes(i, 0) * f(i, 2);
-  BOOST_TEST_MESSAGE("buoyancy " << total.z() << " N vs rho g V " << rho_g * v << " N; centre x " << moment_y / total.z()
-                                 << " vs " << vx / v);
+  BOOST_TEST_MESSAGE("buoyancy " << total.z() << " N vs rho g V " << rho_g * v << " N; centre x "
+                                 << moment_y / total.z() << " vs " << vx / v);
   // The 13-point rule on plate triangles integrates the skins' piecewise-linear gap, which the
   // surface triangles kink inside a plate triangle: ~1e-4 relative (tolerance 1e-3).
   BOOST_TEST(total.z() == rho_g * v, boost::test_tools::tolerance(1e-3));
@@ -89,7 +89,8 @@ BOOST_AUTO_TEST_CASE(hydrostatic_pressure_gives_archimedes_buoyancy) {
   BOOST_TEST(std::abs(total.x()) < 1e-9 * total.z());
   BOOST_TEST(std::abs(total.y()) < 1e-9 * total.z());
   std::vector<double> uniform(static_cast<std::size_t>(ns), p0);
-  coupling::aero_nodal_forces(m.quadrature, coupling::dunavant13(), m.surface.tris, uniform, m.plate.tris, m.plate.nodes, f);
+  coupling::aero_nodal_forces(m.quadrature, coupling::dunavant13(), m.surface.tris, uniform, m.plate.tris,
+                              m.plate.nodes, f);
   BOOST_TEST(f.cwiseAbs().maxCoeff() < 1e-9 * p0 * m.shape.planform().area());
 }
 
@@ -98,8 +99,8 @@ BOOST_AUTO_TEST_CASE(loads_follow_the_plate) {
   const Eigen::Index ns = m.surface.nodes.rows(), np = m.plate.nodes.rows();
   std::vector<double> p(static_cast<std::size_t>(ns));
   for (Eigen::Index s = 0; s < ns; ++s)
-    p[static_cast<std::size_t>(s)] = 1e4 * std::sin(3 * m.surface.nodes(s, 0)) * (1 + m.surface.nodes(s, 1)) -
-                                     5e5 * m.surface.nodes(s, 2);
+    p[static_cast<std::size_t>(s)] =
+        1e4 * std::sin(3 * m.surface.nodes(s, 0)) * (1 + m.surface.nodes(s, 1)) - 5e5 * m.surface.nodes(s, 2);
   Points3 f0(np, 3), f1(np, 3), x(np, 3);
   coupling::aero_nodal_forces(m.quadrature, coupling::dunavant13(), m.surface.tris, p, m.plate.tris, m.plate.nodes, f0);
   const Eigen::Matrix3d rot = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();

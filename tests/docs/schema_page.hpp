@@ -31,11 +31,11 @@ namespace del::test {
 inline ProgramRun run_bin(const std::string& args) { return capture_program(std::string(DEL_BIN_DIR) + "/" + args); }
 
 struct PageRow {
-  std::string path;                // dataset path, or group path for attribute rows
-  std::vector<std::string> attrs;  // attribute names (attribute rows only)
+  std::string path;                     // dataset path, or group path for attribute rows
+  std::vector<std::string> attrs;       // attribute names (attribute rows only)
   std::vector<std::string> attr_types;  // their types
-  std::vector<std::string> shape;  // extents: numbers, letters, simple expressions ("5n + 1")
-  std::string type;                // f64, i32, i64, u8, string
+  std::vector<std::string> shape;       // extents: numbers, letters, simple expressions ("5n + 1")
+  std::string type;                     // f64, i32, i64, u8, string
 };
 
 inline std::string trim(const std::string& s) {
@@ -46,7 +46,8 @@ inline std::string trim(const std::string& s) {
 inline std::vector<std::string> split(const std::string& s, const std::string& sep) {
   std::vector<std::string> out;
   std::size_t a = 0;
-  for (std::size_t b; (b = s.find(sep, a)) != std::string::npos; a = b + sep.size()) out.push_back(trim(s.substr(a, b - a)));
+  for (std::size_t b; (b = s.find(sep, a)) != std::string::npos; a = b + sep.size())
+    out.push_back(trim(s.substr(a, b - a)));
   out.push_back(trim(s.substr(a)));
   return out;
 }
@@ -87,7 +88,8 @@ inline std::vector<PageRow> page_rows(const std::string& text) {
       r.path = names.at(0);
       r.attrs.assign(names.begin() + 1, names.end());
       const auto types = split(cells[2], ",");
-      for (std::size_t k = 0; k < r.attrs.size(); ++k) r.attr_types.push_back(types.size() == r.attrs.size() ? types[k] : types.front());
+      for (std::size_t k = 0; k < r.attrs.size(); ++k)
+        r.attr_types.push_back(types.size() == r.attrs.size() ? types[k] : types.front());
       rows.push_back(r);
       continue;
     }
@@ -107,7 +109,9 @@ inline std::vector<PageRow> page_rows(const std::string& text) {
 
 /// A page path with its placeholders filled for the file at hand (`<r>` -> rank 0), and a file
 /// path turned back into the page's form (`/rank_3/` -> `/rank_<r>/`).
-inline std::string instance(const std::string& page_path) { return std::regex_replace(page_path, std::regex("<r>"), "0"); }
+inline std::string instance(const std::string& page_path) {
+  return std::regex_replace(page_path, std::regex("<r>"), "0");
+}
 inline std::string page_form(const std::string& file_path) {
   return std::regex_replace(file_path, std::regex("/rank_[0-9]+(/|$)"), "/rank_<r>$1");
 }
@@ -130,12 +134,15 @@ inline void check_extent(const std::string& e, std::uint64_t n, std::map<std::st
   if (std::regex_match(e, number)) {
     BOOST_TEST(n == std::stoull(e), "extent " << e << " is " << n << " in the file");
   } else if (std::regex_match(e, letter)) {
-    if (letters.count(e)) BOOST_TEST(n == letters[e], "extent '" << e << "' is " << n << " here, " << letters[e] << " elsewhere");
-    else letters[e] = n;
+    if (letters.count(e))
+      BOOST_TEST(n == letters[e], "extent '" << e << "' is " << n << " here, " << letters[e] << " elsewhere");
+    else
+      letters[e] = n;
   } else if (std::regex_match(e, m, linear) && letters.count(m[2])) {
     const long long a = m[1].length() ? std::stoll(m[1]) : 1, b = std::stoll(m[4]);
     const long long want = a * static_cast<long long>(letters[m[2]]) + (m[3] == "+" ? b : -b);
-    BOOST_TEST(static_cast<long long>(n) == want, "extent '" << e << "' is " << n << " in the file, " << want << " by the page");
+    BOOST_TEST(static_cast<long long>(n) == want,
+               "extent '" << e << "' is " << n << " in the file, " << want << " by the page");
   }  // "…", or an expression of a letter not bound yet: the rank alone is checked
 }
 
@@ -145,8 +152,10 @@ inline void check_against_page(const std::string& file, const std::string& page_
   const auto rows = page_rows(page_text);
   BOOST_REQUIRE_MESSAGE(rows.size() >= min_rows, page << ": only " << rows.size() << " rows found");
   const auto f = h5::File::open_read(file);
-  const std::map<std::string, std::string> h5types = {{"f64", "H5T_IEEE_F64LE"}, {"i32", "H5T_STD_I32LE"},
-                                                      {"i64", "H5T_STD_I64LE"},  {"u8", "H5T_STD_U8LE"},
+  const std::map<std::string, std::string> h5types = {{"f64", "H5T_IEEE_F64LE"},
+                                                      {"i32", "H5T_STD_I32LE"},
+                                                      {"i64", "H5T_STD_I64LE"},
+                                                      {"u8", "H5T_STD_U8LE"},
                                                       {"string", "H5T_STRING"}};
   std::map<std::string, std::uint64_t> letters;
   std::set<std::string> documented;
@@ -174,7 +183,8 @@ inline void check_against_page(const std::string& file, const std::string& page_
       if (!g.has(name)) continue;
       const auto dims = g.dims(name);
       BOOST_TEST(dims.size() == row.shape.size(), "rank " << dims.size() << " in the file");
-      for (std::size_t k = 0; k < std::min(dims.size(), row.shape.size()); ++k) check_extent(row.shape[k], dims[k], letters);
+      for (std::size_t k = 0; k < std::min(dims.size(), row.shape.size()); ++k)
+        check_extent(row.shape[k], dims[k], letters);
       BOOST_TEST_REQUIRE(h5types.count(row.type), "unknown type '" << row.type << "'");
       BOOST_TEST(h5dump_type(file, path, d) == h5types.at(row.type));
     }

@@ -75,12 +75,15 @@ std::vector<Finding> check_text(const fs::path& rel, const std::string& text) {
     ++n;
     const std::string where = rel.generic_string() + ":" + std::to_string(n);
     std::smatch m;
-    if (std::regex_search(line, m, design_note)) bad.push_back({where, "cites the design note " + m.str(0) + " (not in the repository; cite docs/)"});
+    if (std::regex_search(line, m, design_note))
+      bad.push_back({where, "cites the design note " + m.str(0) + " (not in the repository; cite docs/)"});
     if (std::regex_search(line, m, outside)) bad.push_back({where, "points outside the repository: " + m.str(0)});
-    if (std::regex_search(line, m, issue_number)) bad.push_back({where, "cites an issue number: '" + m.str(0) + "' (say the thing itself or cite docs/)"});
+    if (std::regex_search(line, m, issue_number))
+      bad.push_back({where, "cites an issue number: '" + m.str(0) + "' (say the thing itself or cite docs/)"});
     for (auto it = std::sregex_iterator(line.begin(), line.end(), repo_path); it != std::sregex_iterator(); ++it) {
       const std::string p = (*it)[1];
-      if (!pattern(p) && !fs::exists(root / p) && !fs::exists(generated / p)) bad.push_back({where, "cites " + p + ", which does not exist"});
+      if (!pattern(p) && !fs::exists(root / p) && !fs::exists(generated / p))
+        bad.push_back({where, "cites " + p + ", which does not exist"});
     }
     for (auto it = std::sregex_iterator(line.begin(), line.end(), bare_page); it != std::sregex_iterator(); ++it) {
       const std::string p = (*it)[2];
@@ -110,11 +113,9 @@ BOOST_AUTO_TEST_CASE(every_citation_exists_and_none_points_outside) {
 
 BOOST_AUTO_TEST_CASE(the_scan_finds_planted_bad_citations) {
   // Each line is a mistake the scan must report; the last two are good citations.
-  const std::string planted = std::string("// see ") + "METHO" + "D.md section 7\n" +
-                              "// " + "../shar" + "ed/design/notes\n" +
-                              "// the goal of " + "iss" + "ue 12\n" +
-                              "// docs/no-such-page.md and libdel/none/README.md\n" +
-                              "// NO_SUCH_NOTE.md\n" +
+  const std::string planted = std::string("// see ") + "METHO" + "D.md section 7\n" + "// " + "../shar" +
+                              "ed/design/notes\n" + "// the goal of " + "iss" + "ue 12\n" +
+                              "// docs/no-such-page.md and libdel/none/README.md\n" + "// NO_SUCH_NOTE.md\n" +
                               "// docs/method.md section 7, libdel/io/README.md\n";
   std::set<std::string> lines;
   for (const auto& b : check_text("libdel/io/planted.hpp", planted)) {

@@ -118,16 +118,24 @@ BOOST_AUTO_TEST_CASE(verdict_json_matches_docs_verdict_md) {
           continue;
         }
         const auto& v = j[key];
-        if (type == "string") BOOST_TEST(v.is_string());
-        else if (type == "number") BOOST_TEST(v.is_number());
-        else if (type == "object") BOOST_TEST(v.is_object());
-        else if (type == "array") BOOST_TEST(v.is_array());
-        else if (type == "array of strings") BOOST_TEST((v.is_array() && (v.empty() || v[0].is_string())));
-        else if (type == "[t0, t1]") BOOST_TEST((v.is_array() && v.size() == 2));
-        else BOOST_ERROR("unknown type '" << type << "'");
+        if (type == "string")
+          BOOST_TEST(v.is_string());
+        else if (type == "number")
+          BOOST_TEST(v.is_number());
+        else if (type == "object")
+          BOOST_TEST(v.is_object());
+        else if (type == "array")
+          BOOST_TEST(v.is_array());
+        else if (type == "array of strings")
+          BOOST_TEST((v.is_array() && (v.empty() || v[0].is_string())));
+        else if (type == "[t0, t1]")
+          BOOST_TEST((v.is_array() && v.size() == 2));
+        else
+          BOOST_ERROR("unknown type '" << type << "'");
       }
     }
   }
-  for (const auto& [key, value] : j.items()) BOOST_TEST(documented.count(key), key << " is in verdict.json but not in docs/verdict.md");
+  for (const auto& [key, value] : j.items())
+    BOOST_TEST(documented.count(key), key << " is in verdict.json but not in docs/verdict.md");
   BOOST_TEST(j["schema"] == del::io::schema::stamp(del::io::schema::verdict));
 }

@@ -107,7 +107,8 @@ ChannelMesh make_channel(const ChannelSpec& s) {
   m.face.resize(static_cast<Eigen::Index>(faces.size()), 3);
   for (std::size_t f = 0; f < faces.size(); ++f) {
     auto t = faces[f];
-    const Eigen::Vector3d x0 = m.x.row(t[0]), n = (m.x.row(t[1]).transpose() - x0).cross(m.x.row(t[2]).transpose() - x0);
+    const Eigen::Vector3d x0 = m.x.row(t[0]),
+                          n = (m.x.row(t[1]).transpose() - x0).cross(m.x.row(t[2]).transpose() - x0);
     const int tag = m.tag[f];
     Eigen::Vector3d out = x0 - mid;  // sides: the axis direction of the side
     if (tag == 2 || tag == 3) out = Eigen::Vector3d(tag == 2 ? -1 : 1, 0, 0);

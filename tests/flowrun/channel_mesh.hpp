@@ -13,7 +13,7 @@
 namespace del::flowrun::test {
 
 struct ChannelSpec {
-  int nx = 24, ny = 2, nz = 6;  ///< cubes (nz: of the lower half when mirrored)
+  int nx = 24, ny = 2, nz = 6;                      ///< cubes (nz: of the lower half when mirrored)
   double length = 3.0, width = 0.25, height = 1.0;  ///< x in [0, length], y in [0, width], z in [-height, 0 or height]
   double bump_x0 = 1.0, bump_len = 1.0, bump_thickness = 0.0;
   bool mirror = false;

@@ -37,7 +37,8 @@ void expect_bad(const FlowRunOptions& o, const std::string& needle) {
   } catch (const Error& e) {
     BOOST_TEST_MESSAGE("refused: " << e.what());
     BOOST_TEST(static_cast<int>(e.code()) == 3);
-    BOOST_TEST(std::string(e.what()).find(needle) != std::string::npos, "'" << e.what() << "' should name '" << needle << "'");
+    BOOST_TEST(std::string(e.what()).find(needle) != std::string::npos,
+               "'" << e.what() << "' should name '" << needle << "'");
   }
 }
 
@@ -68,11 +69,19 @@ BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
       {[](FlowRunOptions& o) { o.density = 0.0; }, "--density"},
       {[](FlowRunOptions& o) { o.density = -1.0; }, "--density"},
       {[](FlowRunOptions& o) { o.cfl = 1.5; }, "--cfl"},  // consistent mass: stable to 1.3 only
-      {[](FlowRunOptions& o) { o.steady = true; o.cfl = 2.5; }, "--cfl"},
+      {[](FlowRunOptions& o) {
+         o.steady = true;
+         o.cfl = 2.5;
+       },
+       "--cfl"},
       {[](FlowRunOptions& o) { o.cfl = 0.0; }, "--cfl"},
       {[](FlowRunOptions& o) { o.gas = "xenon"; }, "unknown gas 'xenon'"},
       {[](FlowRunOptions& o) { o.gamma = 0.9; }, "--gamma"},
-      {[](FlowRunOptions& o) { o.speed_of_sound = 300.0; o.temperature = 280.0; }, "--temperature"},
+      {[](FlowRunOptions& o) {
+         o.speed_of_sound = 300.0;
+         o.temperature = 280.0;
+       },
+       "--temperature"},
       {[](FlowRunOptions& o) { o.bc = {"9=slip_wall"}; }, "tag 9"},
       {[](FlowRunOptions& o) { o.bc = {"2=farfield"}; }, "did you mean 'far_field'"},
       {[](FlowRunOptions& o) { o.bc = {"x=far_field"}; }, "--bc"},
@@ -111,7 +120,8 @@ BOOST_AUTO_TEST_CASE(bad_conditions_exit_3_and_leave_the_run_folder_alone) {
 BOOST_AUTO_TEST_CASE(a_conditions_file_is_read_and_the_command_line_overrides_it) {
   TempDir d("conditions");
   const std::string path = d.file("cond.toml");
-  std::ofstream(path) << "mach = 0.93\ndensity = 0.08\ngas = \"r134a\"\ntemperature = 300\ncfl = 0.5\n[bc]\n7 = \"far_field\"\n";
+  std::ofstream(path)
+      << "mach = 0.93\ndensity = 0.08\ngas = \"r134a\"\ntemperature = 300\ncfl = 0.5\n[bc]\n7 = \"far_field\"\n";
   FlowRunOptions o;
   o.conditions = path;
   o.max_steps = 5;

@@ -25,8 +25,8 @@ BOOST_AUTO_TEST_CASE(program_exit_statuses_and_run_folder) {
   BOOST_TEST(run(base + " --mach 0.5 --steady --cfl 3") == 3);
   BOOST_TEST(run(base + " --mach 0.5 --steady --gas helium") == 3);
   BOOST_TEST(run(base + " --mach 0.5 --steady --bc 12=slip_wall") == 3);
-  BOOST_TEST(run(base + " --mach 0.5 --stedy") == 2);  // usage error
-  BOOST_TEST(!std::filesystem::exists(d.file("run")));    // nothing created by refused runs
+  BOOST_TEST(run(base + " --mach 0.5 --stedy") == 2);   // usage error
+  BOOST_TEST(!std::filesystem::exists(d.file("run")));  // nothing created by refused runs
   const std::string plot = std::string(DEL_SOURCE_DIR) + "/pipelines/plot_cp.py";
   BOOST_TEST(run(base + " --mach 0.5 --steady --max-steps 200 --plot-script " + plot) == 0);
   for (const char* f : {"flow.h5", "flow.xdmf", "history.h5", "cp.png"})

@@ -30,7 +30,8 @@ namespace {
 
 double datcom_lift_slope(double aspect, double le_sweep_deg, double taper, double mach) {
   const double beta2 = 1.0 - mach * mach;
-  const double tan_half = std::tan(le_sweep_deg * std::numbers::pi / 180.0) - 2.0 / aspect * (1.0 - taper) / (1.0 + taper);
+  const double tan_half =
+      std::tan(le_sweep_deg * std::numbers::pi / 180.0) - 2.0 / aspect * (1.0 - taper) / (1.0 + taper);
   return 2.0 * std::numbers::pi * aspect /
          (2.0 + std::sqrt(aspect * aspect * beta2 * (1.0 + tan_half * tan_half / beta2) + 4.0));
 }
@@ -66,9 +67,9 @@ FlowRunSummary steady(const TempDir& d, double mach, double alpha, double drop, 
   if (free_air) o.bc = {"5=far_field", "6=far_field", "7=far_field"};
   const Log log("test", true);
   const FlowRunSummary s = run_flow_case(o, test_provenance(), log);
-  BOOST_TEST_MESSAGE(name << ": " << s.n_nodes << " nodes, " << s.end.step << " steps, " << s.seconds
-                          << " s, drop " << s.end.residual / s.end.residual_first << ", CL " << s.coef.cl << ", CD "
-                          << s.coef.cd << ", CM " << s.coef.cm);
+  BOOST_TEST_MESSAGE(name << ": " << s.n_nodes << " nodes, " << s.end.step << " steps, " << s.seconds << " s, drop "
+                          << s.end.residual / s.end.residual_first << ", CL " << s.coef.cl << ", CD " << s.coef.cd
+                          << ", CM " << s.coef.cm);
   return s;
 }
 
@@ -85,8 +86,8 @@ void check_slope(const std::string& toml, const std::string& wing_res, double as
   const double slope = (up.coef.cl - down.coef.cl) / (2.0 * alpha * std::numbers::pi / 180.0);
   const double estimate = datcom_lift_slope(aspect, sweep, taper, mach);
   BOOST_TEST_MESSAGE(toml << ": CL_alpha " << slope << " /rad, DATCOM/Helmbold " << estimate << " /rad (A " << aspect
-                          << ", LE sweep " << sweep << " deg, taper " << taper << ", M " << mach << "): "
-                          << 100.0 * (slope / estimate - 1.0) << " %");
+                          << ", LE sweep " << sweep << " deg, taper " << taper << ", M " << mach
+                          << "): " << 100.0 * (slope / estimate - 1.0) << " %");
   // docs/verification.md Flow 6: within 10 % (the estimate's own scatter against tests is ~5-10 %).
   BOOST_TEST(std::abs(slope / estimate - 1.0) < 0.10);
 }

@@ -63,7 +63,8 @@ BOOST_AUTO_TEST_CASE(a_blow_up_saves_the_last_good_state_and_names_the_step) {
   const Log log("test", true);
   o.mach = 0.8;
   o.max_steps = 200;
-  o.dt = 1e-3;  // about four times the stable step of this mesh (dx = 0.125 m in x, dz = 0.25 m; |u| + a = 612 m/s): must blow up
+  o.dt =
+      1e-3;  // about four times the stable step of this mesh (dx = 0.125 m in x, dz = 0.25 m; |u| + a = 612 m/s): must blow up
   try {
     (void)run_flow_case(o, test_provenance(), log);
     BOOST_ERROR("an unstable step did not blow up");

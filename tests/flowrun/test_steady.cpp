@@ -47,9 +47,9 @@ BOOST_AUTO_TEST_CASE(symmetric_body_at_zero_incidence_has_zero_lift) {
   }
   BOOST_TEST_MESSAGE("symmetric body: CL " << s.coef.cl << ", one half alone " << half_lift << ", max |Cp| " << cp_max
                                            << ", residual drop " << s.end.residual / s.end.residual_first);
-  BOOST_TEST(cp_max > 0.05);                 // the flow is not trivial
-  BOOST_TEST(std::abs(half_lift) > 1e-3);    // each half is lifted
-  BOOST_TEST(std::abs(s.coef.cl) < 1e-12);   // the sum is zero to round-off
+  BOOST_TEST(cp_max > 0.05);                // the flow is not trivial
+  BOOST_TEST(std::abs(half_lift) > 1e-3);   // each half is lifted
+  BOOST_TEST(std::abs(s.coef.cl) < 1e-12);  // the sum is zero to round-off
   // Cp at mirror nodes agrees: pair each lower node with its mirror (same x, y, -z).
   double worst = 0;
   for (std::size_t i = 0; i < cp.size(); ++i) {
@@ -72,8 +72,9 @@ BOOST_AUTO_TEST_CASE(steady_run_reaches_the_requested_residual_drop) {
   o.residual_drop = 1e-5;
   const FlowRunSummary s = run_flow_case(o, test_provenance(), log);
   const double drop = s.end.residual / s.end.residual_first;
-  BOOST_TEST_MESSAGE("bump channel " << s.n_nodes << " nodes: " << s.end.status << " in " << s.end.step << " steps, drop "
-                                     << drop << ", " << s.seconds << " s, CL " << s.coef.cl << " CD " << s.coef.cd);
+  BOOST_TEST_MESSAGE("bump channel " << s.n_nodes << " nodes: " << s.end.status << " in " << s.end.step
+                                     << " steps, drop " << drop << ", " << s.seconds << " s, CL " << s.coef.cl << " CD "
+                                     << s.coef.cd);
   BOOST_TEST(s.end.status == "converged");
   BOOST_TEST(drop <= 1e-5);
   BOOST_TEST(s.end.step < 4000);

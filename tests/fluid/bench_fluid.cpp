@@ -68,7 +68,8 @@ void run(const Case& cs, bool moving, int steps) {
     for (int d = 0; d < 3; ++d) psi(i) *= std::sin(std::numbers::pi * (x_ref(i, d) - lo(d)) / ext(d));
   }
   MeshMotion motion = [&](double t, Points3& x, Points3& u) {
-    const double s = 0.02 * std::sin(2 * std::numbers::pi * t), c = 0.02 * 2 * std::numbers::pi * std::cos(2 * std::numbers::pi * t);
+    const double s = 0.02 * std::sin(2 * std::numbers::pi * t),
+                 c = 0.02 * 2 * std::numbers::pi * std::cos(2 * std::numbers::pi * t);
     for (Eigen::Index i = 0; i < x_ref.rows(); ++i) {
       x(i, 0) = x_ref(i, 0);
       x(i, 1) = x_ref(i, 1);
@@ -112,10 +113,12 @@ void run(const Case& cs, bool moving, int steps) {
   const double per = 1e6 / (n * static_cast<double>(tm.stages));
   const double bytes = static_cast<double>(solver.bytes() + static_cast<std::size_t>(w.size()) * sizeof(double)) / n;
   std::printf("%s\n", cs.name.c_str());
-  std::printf("%-7s %7.0f nodes %8ld edges  %6.3f us/node/stage (wall %5.3f)  [flux %.3f  diss %.3f  mass %.3f  bc %.3f  prim %.3f  dt %.3f  geom %.3f]  %5.0f B/node\n",
-              moving ? "moving" : "fixed", n, static_cast<long>(solver.topology().n_edges()), tm.total() * per, wall * per,
-              tm.flux * per, tm.dissipation * per, tm.mass * per, tm.boundary * per, tm.primitives * per,
-              tm.time_step * per, tm.geometry * per, bytes);
+  std::printf(
+      "%-7s %7.0f nodes %8ld edges  %6.3f us/node/stage (wall %5.3f)  [flux %.3f  diss %.3f  mass %.3f  bc %.3f  prim "
+      "%.3f  dt %.3f  geom %.3f]  %5.0f B/node\n",
+      moving ? "moving" : "fixed", n, static_cast<long>(solver.topology().n_edges()), tm.total() * per, wall * per,
+      tm.flux * per, tm.dissipation * per, tm.mass * per, tm.boundary * per, tm.primitives * per, tm.time_step * per,
+      tm.geometry * per, bytes);
 }
 
 }  // namespace
@@ -123,10 +126,11 @@ void run(const Case& cs, bool moving, int steps) {
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 20;
   FlowOptions defaults;
-  std::printf("bench_fluid: %d steps x 5 stages per case, one core; consistent mass with %d Jacobi sweeps, "
-              "dissipation in stages 1-2, k2 %.3g k4 %.3g; times are thread CPU time per node and stage "
-              "(averaged over full steps), wall clock in brackets (inflated when the machine is shared)\n",
-              steps, defaults.mass_sweeps, defaults.k2, defaults.k4);
+  std::printf(
+      "bench_fluid: %d steps x 5 stages per case, one core; consistent mass with %d Jacobi sweeps, "
+      "dissipation in stages 1-2, k2 %.3g k4 %.3g; times are thread CPU time per node and stage "
+      "(averaged over full steps), wall clock in brackets (inflated when the machine is shared)\n",
+      steps, defaults.mass_sweeps, defaults.k2, defaults.k4);
   if (argc > 2) {
     for (int a = 2; a < argc; ++a) {
       const Case c = file_case(argv[a]);

@@ -39,7 +39,7 @@ class ExactRiemann {
   /// The solution at similarity coordinate s = (x - x0)/t.
   [[nodiscard]] Gas1d sample(double s) const {
     const double gm1 = g_ - 1.0, gp1 = g_ + 1.0;
-    if (s <= u_star_) {  // left of the contact
+    if (s <= u_star_) {      // left of the contact
       if (p_star_ > l_.p) {  // left shock
         const double sl = l_.u - al_ * std::sqrt(gp1 / (2 * g_) * p_star_ / l_.p + gm1 / (2 * g_));
         if (s <= sl) return l_;
@@ -52,7 +52,8 @@ class ExactRiemann {
       if (s <= head) return l_;
       if (s >= tail) return {l_.rho * std::pow(p_star_ / l_.p, 1.0 / g_), u_star_, p_star_};
       const double c = 2.0 / gp1 + gm1 / (gp1 * al_) * (l_.u - s);  // inside the fan (Toro 4.56)
-      return {l_.rho * std::pow(c, 2.0 / gm1), 2.0 / gp1 * (al_ + gm1 / 2 * l_.u + s), l_.p * std::pow(c, 2 * g_ / gm1)};
+      return {l_.rho * std::pow(c, 2.0 / gm1), 2.0 / gp1 * (al_ + gm1 / 2 * l_.u + s),
+              l_.p * std::pow(c, 2 * g_ / gm1)};
     }
     if (p_star_ > r_.p) {  // right shock
       const double sr = r_.u + ar_ * std::sqrt(gp1 / (2 * g_) * p_star_ / r_.p + gm1 / (2 * g_));

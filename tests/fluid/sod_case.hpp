@@ -6,7 +6,7 @@ namespace del::fluid::test {
 struct SodResult {
   int nx = 0;
   double h = 0;
-  double l1_rho = 0;          ///< L1 error of density over 0 <= x <= 1
+  double l1_rho = 0;  ///< L1 error of density over 0 <= x <= 1
   double shock = 0, shock_exact = 0;
   double contact = 0, contact_exact = 0;
   double tail = 0, tail_exact = 0;

@@ -53,7 +53,8 @@ double pulse_error(int nx, bool lumped, bool wall_projection) {
 BOOST_AUTO_TEST_CASE(acoustic_pulse_converges_at_second_order) {
   // The Galerkin scheme itself, walls through the boundary flux only (wall_projection off).
   for (bool lumped : {false, true}) {
-    const double e1 = pulse_error(20, lumped, false), e2 = pulse_error(40, lumped, false), e3 = pulse_error(80, lumped, false);
+    const double e1 = pulse_error(20, lumped, false), e2 = pulse_error(40, lumped, false),
+                 e3 = pulse_error(80, lumped, false);
     const double o1 = std::log2(e1 / e2), o2 = std::log2(e2 / e3);
     BOOST_TEST_MESSAGE((lumped ? "lumped" : "consistent") << " mass: pulse errors " << e1 << ", " << e2 << ", " << e3
                                                           << " (orders " << o1 << ", " << o2 << ")");
@@ -73,8 +74,8 @@ BOOST_AUTO_TEST_CASE(strong_wall_condition_keeps_the_pulse_convergent) {
   for (bool lumped : {false, true}) {
     const double e2 = pulse_error(40, lumped, true), e3 = pulse_error(80, lumped, true);
     const double o2 = std::log2(e2 / e3);
-    BOOST_TEST_MESSAGE((lumped ? "lumped" : "consistent") << " mass, strong walls: pulse errors " << e2 << ", " << e3
-                                                          << " (order " << o2 << ")");
+    BOOST_TEST_MESSAGE((lumped ? "lumped" : "consistent")
+                       << " mass, strong walls: pulse errors " << e2 << ", " << e3 << " (order " << o2 << ")");
     BOOST_TEST(o2 > (lumped ? 1.8 : 1.3));
     BOOST_TEST(e3 < 0.05);
   }

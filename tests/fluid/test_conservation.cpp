@@ -52,8 +52,8 @@ BOOST_AUTO_TEST_CASE(closed_box_conserves_mass_and_energy) {
     const auto after = totals(w, solver.geometry().mass_lumped);
     const double dm = std::abs(after(0) - before(0)) / before(0);
     const double de = std::abs(after(4) - before(4)) / before(4);
-    BOOST_TEST_MESSAGE((lumped ? "lumped" : "consistent") << " mass: relative change of mass " << dm
-                                                          << ", energy " << de << " after 60 steps");
+    BOOST_TEST_MESSAGE((lumped ? "lumped" : "consistent")
+                       << " mass: relative change of mass " << dm << ", energy " << de << " after 60 steps");
     // Round-off: 60 steps x 5 stages of sums over ~730 nodes; 1e-13 is ~500 ulps.
     BOOST_TEST(dm < 1e-13);
     BOOST_TEST(de < 1e-13);

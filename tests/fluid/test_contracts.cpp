@@ -75,10 +75,12 @@ BOOST_AUTO_TEST_CASE(invalid_options_are_refused_as_bad_input) {
   // A tag without a kind, and a face that is not a tet face.
   auto unmapped = mesh;
   unmapped.faces.kind_of.erase(test::z_max);
-  BOOST_TEST((code_of([&] { (void)build_edge_topology(unmapped.x, unmapped.tet, unmapped.faces); }) == Exit::bad_input));
+  BOOST_TEST(
+      (code_of([&] { (void)build_edge_topology(unmapped.x, unmapped.tet, unmapped.faces); }) == Exit::bad_input));
   auto wrong_face = mesh;
   wrong_face.faces.tri(0, 2) = mesh.node(2, 2, 2);
-  BOOST_TEST((code_of([&] { (void)build_edge_topology(wrong_face.x, wrong_face.tet, wrong_face.faces); }) == Exit::bad_input));
+  BOOST_TEST(
+      (code_of([&] { (void)build_edge_topology(wrong_face.x, wrong_face.tet, wrong_face.faces); }) == Exit::bad_input));
 }
 
 BOOST_AUTO_TEST_CASE(blow_up_names_node_and_position) {
@@ -160,7 +162,8 @@ BOOST_AUTO_TEST_CASE(pressure_load_matches_exact_integrals) {
   BOOST_TEST(load.force.head<2>().norm() < 1e-14);
   BOOST_TEST(std::abs(load.area - 2 * (0.8 + 0.6 + 0.48)) < 1e-13);
   const State uniform = uniform_state(mesh.x.rows(), FreeStream{}, 1.4);
-  const auto zero = pressure_load(topo, mesh.x, uniform, 1.4, BoundaryKind::slip_wall, 0.0, Eigen::Vector3d(0.3, 0.2, 0.1));
+  const auto zero =
+      pressure_load(topo, mesh.x, uniform, 1.4, BoundaryKind::slip_wall, 0.0, Eigen::Vector3d(0.3, 0.2, 0.1));
   BOOST_TEST(zero.force.norm() < 1e-14);
   BOOST_TEST(zero.moment.norm() < 1e-14);
 }

@@ -73,10 +73,18 @@ Eigen::Matrix<double, 5, 1> wall_or_outlet_flux(BoundaryKind kind, const Eigen::
   const double p = (gamma_air - 1.0) * (w(4) - 0.5 * rho * u.squaredNorm());
   Eigen::Matrix<double, 5, 1> g = Eigen::Matrix<double, 5, 1>::Zero();
   switch (kind) {
-    case BoundaryKind::extrapolate: return ale_flux(w, um) * s;
-    case BoundaryKind::slip_wall: g.segment<3>(1) = p * s; return g;
-    case BoundaryKind::moving_wall: g.segment<3>(1) = p * s; g(4) = p * um.dot(s); return g;
-    default: BOOST_FAIL("kind not covered by this reference"); return g;
+    case BoundaryKind::extrapolate:
+      return ale_flux(w, um) * s;
+    case BoundaryKind::slip_wall:
+      g.segment<3>(1) = p * s;
+      return g;
+    case BoundaryKind::moving_wall:
+      g.segment<3>(1) = p * s;
+      g(4) = p * um.dot(s);
+      return g;
+    default:
+      BOOST_FAIL("kind not covered by this reference");
+      return g;
   }
 }
 
@@ -101,7 +109,8 @@ BOOST_AUTO_TEST_CASE(edge_residual_equals_element_galerkin_residual) {
   double scale = 0.0;
   for (Eigen::Index t = 0; t < c.mesh.tet.rows(); ++t) {
     Eigen::Matrix3d jac;
-    for (int j = 0; j < 3; ++j) jac.col(j) = (c.mesh.x.row(c.mesh.tet(t, j + 1)) - c.mesh.x.row(c.mesh.tet(t, 0))).transpose();
+    for (int j = 0; j < 3; ++j)
+      jac.col(j) = (c.mesh.x.row(c.mesh.tet(t, j + 1)) - c.mesh.x.row(c.mesh.tet(t, 0))).transpose();
     const double vol = std::abs(jac.determinant()) / 6.0;
     const Eigen::Matrix3d inv = jac.inverse();
     Eigen::Matrix<double, 4, 3> grad;
@@ -129,7 +138,8 @@ BOOST_AUTO_TEST_CASE(edge_residual_equals_element_galerkin_residual) {
     const Eigen::Vector3d centre(0.5, 0.45, 0.35);
     if (s.dot(p[0] - centre) < 0) s = -s;
     Eigen::Matrix<double, 5, 1> g[3];
-    for (int j = 0; j < 3; ++j) g[j] = wall_or_outlet_flux(kind, c.w.col(v[j]).matrix(), c.u_mesh.row(v[j]).transpose(), s);
+    for (int j = 0; j < 3; ++j)
+      g[j] = wall_or_outlet_flux(kind, c.w.col(v[j]).matrix(), c.u_mesh.row(v[j]).transpose(), s);
     for (int a = 0; a < 3; ++a)
       for (int m = 0; m < 3; ++m) {  // midpoint of edge (m, m+1)
         const int b0 = m, b1 = (m + 1) % 3;

@@ -15,8 +15,9 @@ BOOST_AUTO_TEST_CASE(sod_fine_meshes) {
     const auto& r = runs.back();
     BOOST_TEST_MESSAGE("Sod nx " << r.nx << " (" << r.nodes << " nodes, " << r.seconds << " s): L1(rho) " << r.l1_rho
                                  << ", shock " << r.shock << " (exact " << r.shock_exact << "), contact " << r.contact
-                                 << " (" << r.contact_exact << "), tail level " << r.tail << " (" << r.tail_exact << ")");
-    BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);  // docs/verification.md: two cells
+                                 << " (" << r.contact_exact << "), tail level " << r.tail << " (" << r.tail_exact
+                                 << ")");
+    BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);      // docs/verification.md: two cells
     BOOST_TEST(std::abs(r.contact - r.contact_exact) <= 6.0 * r.h);  // smeared contact, see test_sod.cpp
   }
   for (std::size_t m = 1; m < runs.size(); ++m) {
@@ -39,7 +40,8 @@ BOOST_AUTO_TEST_CASE(sod_perturbed_mesh) {
   // Irregular tets (the tube's centre line moved by up to 20 % of a cell): same bounds as the
   // regular mesh; stations still average the nodes of one x index (position error < 0.2 h).
   const auto r = run_sod(200, 1.0, false, 0.2);
-  BOOST_TEST_MESSAGE("Sod perturbed nx 200: L1(rho) " << r.l1_rho << ", shock " << r.shock << ", contact " << r.contact);
+  BOOST_TEST_MESSAGE("Sod perturbed nx 200: L1(rho) " << r.l1_rho << ", shock " << r.shock << ", contact "
+                                                      << r.contact);
   BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);
   BOOST_TEST(r.l1_rho < 2e-2);
 }
@@ -48,7 +50,8 @@ BOOST_AUTO_TEST_CASE(mach2_wedge_fine) {
   const auto r = run_wedge(120, 60, 2.0, 10.0, 3000, 1.5);
   BOOST_TEST_MESSAGE("wedge " << r.nx << " x 2 x " << r.nz << " (" << r.nodes << " nodes, " << r.steps << " steps, "
                               << r.seconds << " s, residual drop " << r.residual_drop << "): shock angle "
-                              << r.shock_angle_deg << " deg, p2/p1 " << r.pressure_ratio << ", M2 " << r.mach_downstream);
+                              << r.shock_angle_deg << " deg, p2/p1 " << r.pressure_ratio << ", M2 "
+                              << r.mach_downstream);
   // docs/verification.md tolerances: 1 degree and 2 %.
   BOOST_TEST(std::abs(r.shock_angle_deg - 39.31) < 1.0);
   BOOST_TEST(std::abs(r.pressure_ratio / 1.706 - 1.0) < 0.02);

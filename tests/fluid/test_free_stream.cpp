@@ -19,8 +19,8 @@ namespace {
 /// (|rho u| and rho e scaled by their own free-stream magnitudes).
 double max_deviation(const State& w, const FreeStream& fs, double gamma) {
   const auto w_inf = conserved(fs, gamma);
-  const double scale[5] = {w_inf(0), w_inf.segment<3>(1).norm(), w_inf.segment<3>(1).norm(),
-                           w_inf.segment<3>(1).norm(), w_inf(4)};
+  const double scale[5] = {w_inf(0), w_inf.segment<3>(1).norm(), w_inf.segment<3>(1).norm(), w_inf.segment<3>(1).norm(),
+                           w_inf(4)};
   double m = 0.0;
   for (Eigen::Index i = 0; i < w.cols(); ++i)
     for (int c = 0; c < 5; ++c) m = std::max(m, std::abs(w(c, i) - w_inf(c)) / scale[c]);
@@ -32,9 +32,9 @@ test::BoxMesh all_kinds_mesh() {
   test::perturb_interior(mesh, 0.2, 3);
   // Flow along x: far field in (x_min) and out (x_max), slip walls parallel to the flow on the y
   // sides and at z_min, a (here motionless) moving wall at z_max... every kind once.
-  mesh.faces.kind_of = {{test::x_min, BoundaryKind::far_field},  {test::x_max, BoundaryKind::far_field},
-                        {test::y_min, BoundaryKind::slip_wall},  {test::y_max, BoundaryKind::moving_wall},
-                        {test::z_min, BoundaryKind::slip_wall},  {test::z_max, BoundaryKind::extrapolate}};
+  mesh.faces.kind_of = {{test::x_min, BoundaryKind::far_field}, {test::x_max, BoundaryKind::far_field},
+                        {test::y_min, BoundaryKind::slip_wall}, {test::y_max, BoundaryKind::moving_wall},
+                        {test::z_min, BoundaryKind::slip_wall}, {test::z_max, BoundaryKind::extrapolate}};
   return mesh;
 }
 
@@ -54,7 +54,8 @@ BOOST_AUTO_TEST_CASE(free_stream_is_exact_on_fixed_mesh_with_all_boundary_kinds)
       State w = uniform_state(mesh.x.rows(), fs, opt.gamma);
       for (int n = 0; n < 20; ++n) solver.step(w, solver.stable_time_step(w));
       const double dev = max_deviation(w, fs, opt.gamma);
-      BOOST_TEST_MESSAGE("Mach " << mach << (lumped ? " lumped" : " consistent") << ": deviation after 20 steps " << dev);
+      BOOST_TEST_MESSAGE("Mach " << mach << (lumped ? " lumped" : " consistent") << ": deviation after 20 steps "
+                                 << dev);
       // Round-off: residual terms of O(1) cancel at every node; 20 steps x 5 stages of a few
       // ulps each stay well below 1e-12.
       BOOST_TEST(dev < 1e-12);

@@ -74,7 +74,8 @@ BOOST_AUTO_TEST_CASE(piston_driven_shock) {
   for (int i = nx; i > 0; --i)
     if (px[static_cast<std::size_t>(i - 1)] >= level && px[static_cast<std::size_t>(i)] < level) {
       const double a = px[static_cast<std::size_t>(i - 1)], b = px[static_cast<std::size_t>(i)];
-      shock = xs[static_cast<std::size_t>(i - 1)] + (a - level) / (a - b) * (xs[static_cast<std::size_t>(i)] - xs[static_cast<std::size_t>(i - 1)]);
+      shock = xs[static_cast<std::size_t>(i - 1)] +
+              (a - level) / (a - b) * (xs[static_cast<std::size_t>(i)] - xs[static_cast<std::size_t>(i - 1)]);
       break;
     }
   double p_mean = 0.0;

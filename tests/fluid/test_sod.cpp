@@ -26,7 +26,8 @@ BOOST_AUTO_TEST_CASE(sod_positions_and_l1_convergence) {
     const auto& r = runs.back();
     BOOST_TEST_MESSAGE("Sod nx " << r.nx << " (" << r.nodes << " nodes, " << r.seconds << " s): L1(rho) " << r.l1_rho
                                  << ", shock " << r.shock << " (exact " << r.shock_exact << "), contact " << r.contact
-                                 << " (" << r.contact_exact << "), tail level " << r.tail << " (" << r.tail_exact << ")");
+                                 << " (" << r.contact_exact << "), tail level " << r.tail << " (" << r.tail_exact
+                                 << ")");
     // Shock within two cells (docs/verification.md).
     BOOST_TEST(std::abs(r.shock - r.shock_exact) <= 2.0 * r.h);
   }

@@ -53,7 +53,8 @@ Mirrored mirror_box(const test::BoxMesh& half) {
     if (tag == test::z_max) continue;  // the mirror plane is interior
     tri.push_back({half.faces.tri(f, 0), half.faces.tri(f, 1), half.faces.tri(f, 2)});
     m.faces.tag.push_back(tag);
-    tri.push_back({up[static_cast<std::size_t>(half.faces.tri(f, 0))], up[static_cast<std::size_t>(half.faces.tri(f, 1))],
+    tri.push_back({up[static_cast<std::size_t>(half.faces.tri(f, 0))],
+                   up[static_cast<std::size_t>(half.faces.tri(f, 1))],
                    up[static_cast<std::size_t>(half.faces.tri(f, 2))]});
     m.faces.tag.push_back(tag == test::z_min ? test::z_max : tag);
   }
@@ -69,8 +70,8 @@ BOOST_AUTO_TEST_CASE(mirrored_state_gives_mirrored_residual) {
   auto half = test::make_box(6, 5, 4, {0, 0, 0}, {1.2, 1.0, 0.5});
   test::perturb_interior(half, 0.2, 9);
   Mirrored m = mirror_box(half);
-  m.faces.kind_of = {{test::x_min, BoundaryKind::far_field}, {test::x_max, BoundaryKind::far_field},
-                     {test::y_min, BoundaryKind::slip_wall}, {test::y_max, BoundaryKind::slip_wall},
+  m.faces.kind_of = {{test::x_min, BoundaryKind::far_field},   {test::x_max, BoundaryKind::far_field},
+                     {test::y_min, BoundaryKind::slip_wall},   {test::y_max, BoundaryKind::slip_wall},
                      {test::z_min, BoundaryKind::moving_wall}, {test::z_max, BoundaryKind::moving_wall}};
   const Eigen::Index n = m.x.rows();
   std::mt19937 gen(4);

@@ -39,17 +39,23 @@ class InProcessComm final : public par::HaloExchange, public par::Reduction {
     auto& out = shared_.buffer[static_cast<std::size_t>(rank_)];
     out.resize(send_.size() * static_cast<std::size_t>(f.n_comp));
     for (std::size_t s = 0; s < send_.size(); ++s)
-      for (int c = 0; c < f.n_comp; ++c) out[s * f.n_comp + c] = f.data[static_cast<std::size_t>(send_[s]) * f.n_comp + c];
+      for (int c = 0; c < f.n_comp; ++c)
+        out[s * f.n_comp + c] = f.data[static_cast<std::size_t>(send_[s]) * f.n_comp + c];
     shared_.sync.arrive_and_wait();
   }
   void end(par::NodalField f) override {
     const auto& in = shared_.buffer[static_cast<std::size_t>(1 - rank_)];
     for (std::size_t g = 0; g < ghosts_.size(); ++g)
-      for (int c = 0; c < f.n_comp; ++c) f.data[static_cast<std::size_t>(ghosts_[g]) * f.n_comp + c] = in[g * f.n_comp + c];
+      for (int c = 0; c < f.n_comp; ++c)
+        f.data[static_cast<std::size_t>(ghosts_[g]) * f.n_comp + c] = in[g * f.n_comp + c];
     shared_.sync.arrive_and_wait();  // both read before either buffer is reused
   }
-  [[nodiscard]] double min(double local) const override { return combine(local, [](double a, double b) { return std::min(a, b); }); }
-  [[nodiscard]] double max(double local) const override { return combine(local, [](double a, double b) { return std::max(a, b); }); }
+  [[nodiscard]] double min(double local) const override {
+    return combine(local, [](double a, double b) { return std::min(a, b); });
+  }
+  [[nodiscard]] double max(double local) const override {
+    return combine(local, [](double a, double b) { return std::max(a, b); });
+  }
   void sum(std::span<double> v) const override {
     shared_.reduce[static_cast<std::size_t>(rank_)].assign(v.begin(), v.end());
     shared_.sync.arrive_and_wait();
@@ -101,12 +107,14 @@ LocalMesh extract(const test::BoxMesh& g, const std::vector<int>& owner, int ran
   for (Index i = 0; i < n; ++i)
     if (used[static_cast<std::size_t>(i)] && owner[static_cast<std::size_t>(i)] != rank) m.global.push_back(i);
   std::vector<Index> local(static_cast<std::size_t>(n), -1);
-  for (std::size_t l = 0; l < m.global.size(); ++l) local[static_cast<std::size_t>(m.global[l])] = static_cast<Index>(l);
+  for (std::size_t l = 0; l < m.global.size(); ++l)
+    local[static_cast<std::size_t>(m.global[l])] = static_cast<Index>(l);
   m.x.resize(static_cast<Eigen::Index>(m.global.size()), 3);
   for (std::size_t l = 0; l < m.global.size(); ++l) m.x.row(static_cast<Eigen::Index>(l)) = g.x.row(m.global[l]);
   m.tet.resize(static_cast<Eigen::Index>(tets.size()), 4);
   for (std::size_t t = 0; t < tets.size(); ++t)
-    for (int c = 0; c < 4; ++c) m.tet(static_cast<Eigen::Index>(t), c) = local[static_cast<std::size_t>(g.tet(tets[t], c))];
+    for (int c = 0; c < 4; ++c)
+      m.tet(static_cast<Eigen::Index>(t), c) = local[static_cast<std::size_t>(g.tet(tets[t], c))];
   std::vector<std::array<Index, 3>> tri;
   for (Eigen::Index f = 0; f < g.faces.tri.rows(); ++f) {
     bool mine = false, local_face = true;
@@ -115,7 +123,8 @@ LocalMesh extract(const test::BoxMesh& g, const std::vector<int>& owner, int ran
       local_face &= local[static_cast<std::size_t>(g.faces.tri(f, c))] >= 0;
     }
     if (!mine || !local_face) continue;
-    tri.push_back({local[static_cast<std::size_t>(g.faces.tri(f, 0))], local[static_cast<std::size_t>(g.faces.tri(f, 1))],
+    tri.push_back({local[static_cast<std::size_t>(g.faces.tri(f, 0))],
+                   local[static_cast<std::size_t>(g.faces.tri(f, 1))],
                    local[static_cast<std::size_t>(g.faces.tri(f, 2))]});
     m.faces.tag.push_back(g.faces.tag[static_cast<std::size_t>(f)]);
   }
@@ -181,8 +190,8 @@ State run(const Points3& x_ref, const Tets& tet, const BoundaryFaces& faces, Ind
 BOOST_AUTO_TEST_CASE(two_slab_ranks_reproduce_the_serial_run) {
   auto g = test::make_box(12, 5, 5, {0, 0, 0}, {1, 1, 1});
   test::perturb_interior(g, 0.15, 21);
-  g.faces.kind_of = {{test::x_min, BoundaryKind::far_field}, {test::x_max, BoundaryKind::far_field},
-                     {test::y_min, BoundaryKind::slip_wall}, {test::y_max, BoundaryKind::slip_wall},
+  g.faces.kind_of = {{test::x_min, BoundaryKind::far_field},   {test::x_max, BoundaryKind::far_field},
+                     {test::y_min, BoundaryKind::slip_wall},   {test::y_max, BoundaryKind::slip_wall},
                      {test::z_min, BoundaryKind::moving_wall}, {test::z_max, BoundaryKind::far_field}};
   const Index n = static_cast<Index>(g.x.rows());
   std::vector<int> owner(static_cast<std::size_t>(n));
@@ -229,7 +238,8 @@ BOOST_AUTO_TEST_CASE(two_slab_ranks_reproduce_the_serial_run) {
       const auto& m = part[static_cast<std::size_t>(r)];
       for (Index l = 0; l < m.n_owned; ++l)
         for (int c = 0; c < 5; ++c)
-          worst = std::max(worst, std::abs(out[static_cast<std::size_t>(r)](c, l) - ref(c, m.global[static_cast<std::size_t>(l)])));
+          worst = std::max(
+              worst, std::abs(out[static_cast<std::size_t>(r)](c, l) - ref(c, m.global[static_cast<std::size_t>(l)])));
     }
     BOOST_TEST_MESSAGE((moving ? "moving" : "fixed") << " mesh: two ranks vs serial after 15 steps, max difference "
                                                      << worst << " (state scale " << scale << ")");

@@ -59,7 +59,9 @@ BOOST_AUTO_TEST_CASE(normals_are_counted_by_faces_edges_and_corners) {
       for (int q = 0; q < 3; ++q) {
         const double x = mesh.x(c.node[a], r);
         const double expected = r == q && !(x == 0.0 || x == hi[r]) ? 1.0 : 0.0;
-        worst = std::max(worst, std::abs(c.projector[9 * a + 3 * static_cast<std::size_t>(r) + static_cast<std::size_t>(q)] - expected));
+        worst = std::max(
+            worst,
+            std::abs(c.projector[9 * a + 3 * static_cast<std::size_t>(r) + static_cast<std::size_t>(q)] - expected));
       }
     BOOST_TEST(worst < 1e-12);
   }
@@ -76,7 +78,8 @@ BOOST_AUTO_TEST_CASE(no_normal_velocity_after_a_stage_and_closed_box_conserves) 
   State w = uniform_state(mesh.x.rows(), fs, 1.4);
   auto totals = [&](const State& st) {
     Eigen::Matrix<double, 5, 1> t = Eigen::Matrix<double, 5, 1>::Zero();
-    for (Index i = 0; i < s.topology().n_nodes; ++i) t += s.geometry().mass_lumped[static_cast<std::size_t>(i)] * st.col(i).matrix();
+    for (Index i = 0; i < s.topology().n_nodes; ++i)
+      t += s.geometry().mass_lumped[static_cast<std::size_t>(i)] * st.col(i).matrix();
     return t;
   };
   const auto before = totals(w);

@@ -22,7 +22,8 @@ void oblique_shock(double m1, double beta, double gamma, double& theta, double& 
 void check(const WedgeResult& r, double angle_tol_deg, double rel_tol) {
   BOOST_TEST_MESSAGE("wedge " << r.nx << " x 2 x " << r.nz << " (" << r.nodes << " nodes, " << r.steps << " steps, "
                               << r.seconds << " s, residual drop " << r.residual_drop << "): shock angle "
-                              << r.shock_angle_deg << " deg, p2/p1 " << r.pressure_ratio << ", M2 " << r.mach_downstream);
+                              << r.shock_angle_deg << " deg, p2/p1 " << r.pressure_ratio << ", M2 "
+                              << r.mach_downstream);
   BOOST_TEST(std::abs(r.shock_angle_deg - 39.31) < angle_tol_deg);
   BOOST_TEST(std::abs(r.pressure_ratio / 1.706 - 1.0) < rel_tol);
   BOOST_TEST(std::abs(r.mach_downstream / 1.641 - 1.0) < rel_tol);

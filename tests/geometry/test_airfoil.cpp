@@ -15,9 +15,9 @@ const std::string dir = DEL_SOURCE_DIR "/data/airfoils";
 // NACA 64A010 half-thickness ordinates in percent chord (NACA Report 903; Abbott and
 // von Doenhoff, Theory of Wing Sections, App. I), typed in again here, independently of the
 // data file, so a corrupted table would be caught.
-const double x_pct[] = {0, 0.5, 0.75, 1.25, 2.5, 5, 7.5, 10, 15, 20, 25, 30, 35,
-                        40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90, 95, 100};
-const double y_pct[] = {0, 0.804, 0.969, 1.225, 1.688, 2.327, 2.805, 3.199, 3.813, 4.272, 4.606, 4.837, 4.968,
+const double x_pct[] = {0,  0.5, 0.75, 1.25, 2.5, 5,  7.5, 10, 15, 20, 25, 30, 35,
+                        40, 45,  50,   55,   60,  65, 70,  75, 80, 85, 90, 95, 100};
+const double y_pct[] = {0,     0.804, 0.969, 1.225, 1.688, 2.327, 2.805, 3.199, 3.813, 4.272, 4.606, 4.837, 4.968,
                         4.995, 4.894, 4.684, 4.388, 4.021, 3.597, 3.127, 2.623, 2.103, 1.582, 1.062, 0.541, 0.021};
 }  // namespace
 

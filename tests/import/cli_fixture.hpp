@@ -23,10 +23,13 @@ inline const std::string bin = DEL_BIN_DIR;
 
 /// wing.h5 of the FX-35 (TDT) at the tiny resolution and its tunnel mesh made by advfront.
 inline void make_fx35_tiny(const TempDir& d, const std::string& extra_advfront = "") {
-  BOOST_REQUIRE_EQUAL(run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " +
-                         d.file("wing.h5")), 0);
-  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront " + d.file("wing.h5") + " --resolution tiny -q -o " + d.file("mesh.h5") + " " +
-                         extra_advfront), 0);
+  BOOST_REQUIRE_EQUAL(
+      run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " +
+                  d.file("wing.h5")),
+      0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront " + d.file("wing.h5") + " --resolution tiny -q -o " +
+                                  d.file("mesh.h5") + " " + extra_advfront),
+                      0);
 }
 
 }  // namespace importtest

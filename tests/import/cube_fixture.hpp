@@ -16,7 +16,9 @@ namespace cube {
 
 using del::meshimport::Vec3;
 
-inline double det(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return (b - a).cross(c - a).dot(d - a); }
+inline double det(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return (b - a).cross(c - a).dot(d - a);
+}
 
 inline int wall_tag(const Vec3& g) {
   const double e = 1e-9;

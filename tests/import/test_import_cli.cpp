@@ -75,7 +75,8 @@ void expect_same_mesh_renumbered(const std::string& a_path, const std::string& b
 double one_step_residual(const TempDir& d, const std::string& mesh, const std::string& name) {
   const std::string run = d.file("run-" + name);
   BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + mesh + " " + d.file("wing.h5") +
-                         " --steady --mach 0.93 --density 0.08 --max-steps 1 -q -o " + run), 0);
+                                  " --steady --mach 0.93 --density 0.08 --max-steps 1 -q -o " + run),
+                      0);
   const del::io::InputFile flow(run + "/flow.h5", del::io::schema::flow);
   return flow.root().attr_double("residual");
 }
@@ -88,19 +89,23 @@ BOOST_AUTO_TEST_CASE(round_trip_through_every_format) {
   const std::string m = d.file("mesh.h5"), w = d.file("wing.h5");
   const double r0 = one_step_residual(d, m, "generated");
   BOOST_TEST_MESSAGE("generated mesh: one-step residual " << r0);
-  const std::vector<std::pair<std::string, std::string>> variants = {
-      {"v22a.msh", "--msh-version 2.2"}, {"v22b.msh", "--msh-version 2.2 --binary"},
-      {"v41a.msh", "--msh-version 4.1"}, {"v41b.msh", "--msh-version 4.1 --binary"}, {"mesh.su2", ""}};
+  const std::vector<std::pair<std::string, std::string>> variants = {{"v22a.msh", "--msh-version 2.2"},
+                                                                     {"v22b.msh", "--msh-version 2.2 --binary"},
+                                                                     {"v41a.msh", "--msh-version 4.1"},
+                                                                     {"v41b.msh", "--msh-version 4.1 --binary"},
+                                                                     {"mesh.su2", ""}};
   for (const auto& [file, opts] : variants) {
     BOOST_TEST_CONTEXT(file) {
       BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --export " + m + " -o " + d.file(file) + " " + opts), 0);
       const std::string back = d.file(file + ".h5");
-      BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file(file) + " " + w + " --keep-order -o " + back), 0);
+      BOOST_REQUIRE_EQUAL(
+          run_program(bin + "/advfront -q --import " + d.file(file) + " " + w + " --keep-order -o " + back), 0);
       expect_same_mesh_h5(m, back);
       const del::io::InputFile in(back, del::io::schema::mesh), wing(w, del::io::schema::wing);
       in.require_made_from("wing", wing);
       // Lineage: the checksum is the file's SHA-256 as the system's sha256sum computes it.
-      BOOST_TEST(in.root().attr_string("input.mesh.sha256") == capture_program("sha256sum " + d.file(file)).out.substr(0, 64));
+      BOOST_TEST(in.root().attr_string("input.mesh.sha256") ==
+                 capture_program("sha256sum " + d.file(file)).out.substr(0, 64));
       BOOST_TEST(in.root().attr_int("import.reoriented_cells") == 0);
       BOOST_TEST(in.root().attr_double("import.wing_match_distance") == 0.0);
     }
@@ -201,18 +206,20 @@ BOOST_AUTO_TEST_CASE(delrun_runs_other_tags_given_their_kind) {
   BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --export " + d.file("mesh.h5") + " -o " + d.file("m.su2")), 0);
   // The ceiling imported as tag 9, a tag docs/wings.md does not have.
   const std::string m9 = d.file("m9.h5");
-  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("m.su2") + " " + w + " --tag ceiling=9 -o " + m9), 0);
+  BOOST_REQUIRE_EQUAL(
+      run_program(bin + "/advfront -q --import " + d.file("m.su2") + " " + w + " --tag ceiling=9 -o " + m9), 0);
   const del::io::InputFile f(m9, del::io::schema::mesh);
   const auto tags = f.root().read<std::int32_t>("boundary/tags");
   BOOST_TEST(std::count(tags.begin(), tags.end(), 9) > 0);
   BOOST_TEST(std::count(tags.begin(), tags.end(), 7) == 0);
   const std::string run = bin + "/delrun " + m9 + " " + w + " --steady --mach 0.93 --density 0.08 --max-steps 2 -q ";
   std::string err;
-  BOOST_TEST(run_program(run + "-o " + d.file("r0"), &err) == 3);   // tag 9 has no kind
+  BOOST_TEST(run_program(run + "-o " + d.file("r0"), &err) == 3);  // tag 9 has no kind
   BOOST_TEST_MESSAGE("no kind: " << err);
   BOOST_TEST(run_program(run + "--bc 9=bogus -o " + d.file("r1"), &err) == 3);  // unknown kind
   BOOST_TEST(err.find("bogus") != std::string::npos, err);
-  BOOST_TEST(run_program(run + "--bc 9=far_field --bc 12=slip_wall -o " + d.file("r2"), &err) == 3);  // tag not in the mesh
+  BOOST_TEST(run_program(run + "--bc 9=far_field --bc 12=slip_wall -o " + d.file("r2"), &err) ==
+             3);  // tag not in the mesh
   BOOST_TEST_MESSAGE("unknown tag: " << err);
   BOOST_TEST(run_program(run + "--bc 9=far_field -o " + d.file("r3"), &err) == 0);
   BOOST_TEST(fs::exists(d.file("r3") + "/flow.h5"));

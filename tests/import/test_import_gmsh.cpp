@@ -39,8 +39,9 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
   TempDir d("gmsh");
   make_fx35_tiny(d, "--export-surface " + d.file("tunnel.mesh"));
   write_geo(d.file("tunnel.geo"), d.file("tunnel.mesh"));
-  BOOST_REQUIRE_EQUAL(run_program("gmsh -3 -v 2 " + d.file("tunnel.geo") + " -format msh41 -o " + d.file("vol.msh") + " > " +
-                         d.file("gmsh.log") + " 2>&1"), 0);
+  BOOST_REQUIRE_EQUAL(run_program("gmsh -3 -v 2 " + d.file("tunnel.geo") + " -format msh41 -o " + d.file("vol.msh") +
+                                  " > " + d.file("gmsh.log") + " 2>&1"),
+                      0);
   const std::string w = d.file("wing.h5"), imp = d.file("imported.h5");
   BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront --import " + d.file("vol.msh") + " " + w + " -o " + imp), 0);
   const del::io::InputFile mesh(imp, del::io::schema::mesh), wing(w, del::io::schema::wing);
@@ -64,19 +65,23 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
     std::ofstream g(d.file("plain.geo"));
     g << "Merge \"" << d.file("tunnel.mesh") << "\";\nSurface Loop(1) = Surface{:};\nVolume(1) = {1};\n";
   }
-  BOOST_REQUIRE_EQUAL(run_program("gmsh -3 -v 0 -save_all " + d.file("plain.geo") + " -format msh22 -o " + d.file("plain.msh")), 0);
-  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + d.file("plain.msh") + " " + w + " -o " + d.file("plain.h5")), 0);
+  BOOST_REQUIRE_EQUAL(
+      run_program("gmsh -3 -v 0 -save_all " + d.file("plain.geo") + " -format msh22 -o " + d.file("plain.msh")), 0);
+  BOOST_REQUIRE_EQUAL(
+      run_program(bin + "/advfront -q --import " + d.file("plain.msh") + " " + w + " -o " + d.file("plain.h5")), 0);
   {
     const del::io::InputFile p(d.file("plain.h5"), del::io::schema::mesh);
     const auto pt = p.root().read<std::int32_t>("boundary/tags");
-    for (int t = 1; t <= 7; ++t) BOOST_TEST(std::count(pt.begin(), pt.end(), t) == std::count(tags.begin(), tags.end(), t), "tag " << t);
+    for (int t = 1; t <= 7; ++t)
+      BOOST_TEST(std::count(pt.begin(), pt.end(), t) == std::count(tags.begin(), tags.end(), t), "tag " << t);
   }
   // Gmsh's converter writes the four Gmsh variants; each imports to the same mesh.h5 arrays.
   const auto t0 = mesh.root().read<std::int32_t>("tets");
   for (const auto& [fmt, bin_flag] : std::vector<std::pair<std::string, std::string>>{
            {"msh22", ""}, {"msh22", " -bin"}, {"msh41", ""}, {"msh41", " -bin"}}) {
     const std::string f = d.file(fmt + (bin_flag.empty() ? "a" : "b") + ".msh");
-    BOOST_REQUIRE_EQUAL(run_program("gmsh -v 0 " + d.file("vol.msh") + " -save -format " + fmt + bin_flag + " -o " + f), 0);
+    BOOST_REQUIRE_EQUAL(run_program("gmsh -v 0 " + d.file("vol.msh") + " -save -format " + fmt + bin_flag + " -o " + f),
+                        0);
     const std::string h = f + ".h5";
     BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront -q --import " + f + " " + w + " -o " + h), 0);
     const del::io::InputFile g(h, del::io::schema::mesh);
@@ -88,8 +93,11 @@ BOOST_AUTO_TEST_CASE(gmsh_volume_of_the_fx35_tiny_surface, *boost::unit_test::pr
   // steps (measured: 183 steps on this 574-node Gmsh mesh with Gmsh 4.8.4; a run that does not
   // converge stalls above 1e-3, as the tiny advfront mesh does at 5e-3, docs/run-folder.md).
   const std::string run = d.file("run");
-  BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + imp + " " + w + " --steady --mach 0.93 --density 0.08 --residual-drop 1e-4 "
-                         "--max-steps 1000 -q -o " + run), 0);
+  BOOST_REQUIRE_EQUAL(run_program(bin + "/delrun " + imp + " " + w +
+                                  " --steady --mach 0.93 --density 0.08 --residual-drop 1e-4 "
+                                  "--max-steps 1000 -q -o " +
+                                  run),
+                      0);
   const del::io::InputFile flow(run + "/flow.h5", del::io::schema::flow);
   BOOST_TEST(flow.root().attr_string("status") == "converged");
   BOOST_TEST_MESSAGE("steady run: " << flow.root().attr_int("step") << " steps, residual "

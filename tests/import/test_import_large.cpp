@@ -23,7 +23,8 @@ BOOST_AUTO_TEST_CASE(one_million_cells_under_10_s_and_1_GB) {
     del::meshimport::write_volume_mesh(m, d.file("cube.msh"), "4.1", true);
   }
   const std::string out = d.file("cube.h5");
-  BOOST_REQUIRE_EQUAL(run_program(bin + "/advfront --import " + d.file("cube.msh") + " -o " + out + " 2> " + d.file("log.txt")), 0);
+  BOOST_REQUIRE_EQUAL(
+      run_program(bin + "/advfront --import " + d.file("cube.msh") + " -o " + out + " 2> " + d.file("log.txt")), 0);
   rusage ru{};
   getrusage(RUSAGE_CHILDREN, &ru);
   const double cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +

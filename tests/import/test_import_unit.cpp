@@ -34,13 +34,15 @@ void expect_refused(F&& f, const std::vector<std::string>& words) {
   } catch (const del::Error& e) {
     BOOST_TEST_MESSAGE("refused: " << e.what());
     BOOST_TEST(static_cast<int>(e.code()) == 3);
-    for (const auto& w : words) BOOST_TEST(std::string(e.what()).find(w) != std::string::npos, "'" << w << "' in: " << e.what());
+    for (const auto& w : words)
+      BOOST_TEST(std::string(e.what()).find(w) != std::string::npos, "'" << w << "' in: " << e.what());
   }
 }
 
 /// Gmsh 2.2 ASCII written here by hand (not by the exporter under test), groups unnamed, so
 /// their numbers are the tags. `extra` elements are appended verbatim.
-void write_hand_msh22(const VolumeMesh& m, const std::string& path, const std::string& extra = "", int extra_count = 0) {
+void write_hand_msh22(const VolumeMesh& m, const std::string& path, const std::string& extra = "",
+                      int extra_count = 0) {
   std::ofstream o(path);
   o.precision(17);
   o << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << m.nodes.size() << "\n";
@@ -52,7 +54,8 @@ void write_hand_msh22(const VolumeMesh& m, const std::string& path, const std::s
     o << ++e << " 2 2 " << m.tri_group[t] << " " << m.tri_group[t] << " " << 10 * (m.tris[t][0] + 1) << " "
       << 10 * (m.tris[t][1] + 1) << " " << 10 * (m.tris[t][2] + 1) << "\n";
   for (const auto& c : m.tets)
-    o << ++e << " 4 2 99 1 " << 10 * (c[0] + 1) << " " << 10 * (c[1] + 1) << " " << 10 * (c[2] + 1) << " " << 10 * (c[3] + 1) << "\n";
+    o << ++e << " 4 2 99 1 " << 10 * (c[0] + 1) << " " << 10 * (c[1] + 1) << " " << 10 * (c[2] + 1) << " "
+      << 10 * (c[3] + 1) << "\n";
   o << extra << "$EndElements\n";
 }
 
@@ -64,7 +67,8 @@ void write_hand_su2(const VolumeMesh& m, const std::string& path, const std::map
   o << "% hand-written test mesh\nNDIME= 3\nNELEM= " << m.tets.size() + extra_count << "\n";
   for (const auto& c : m.tets) o << "10 " << c[0] << " " << c[1] << " " << c[2] << " " << c[3] << "\n";
   o << extra_elements << "NPOIN= " << m.nodes.size() << "\n";
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) o << m.nodes[i].x() << " " << m.nodes[i].y() << " " << m.nodes[i].z() << " " << i << "\n";
+  for (std::size_t i = 0; i < m.nodes.size(); ++i)
+    o << m.nodes[i].x() << " " << m.nodes[i].y() << " " << m.nodes[i].z() << " " << i << "\n";
   o << "NMARK= " << names.size() << "\n";
   for (const auto& [g, name] : names) {
     std::vector<std::array<int, 3>> f;
@@ -108,7 +112,8 @@ BOOST_AUTO_TEST_CASE(fixture_counts) {
 BOOST_AUTO_TEST_CASE(every_format_variant_reads_back_the_cube) {
   TempDir d("import-unit");
   const auto ref = cube::make(3);
-  for (const auto& [version, binary] : std::vector<std::pair<std::string, bool>>{{"2.2", false}, {"2.2", true}, {"4.1", false}, {"4.1", true}}) {
+  for (const auto& [version, binary] :
+       std::vector<std::pair<std::string, bool>>{{"2.2", false}, {"2.2", true}, {"4.1", false}, {"4.1", true}}) {
     const std::string f = d.file("cube" + version + (binary ? "b" : "a") + ".msh");
     write_volume_mesh(ref, f, version, binary);
     const VolumeMesh m = read_gmsh(f);
@@ -128,7 +133,8 @@ BOOST_AUTO_TEST_CASE(every_format_variant_reads_back_the_cube) {
     for (std::size_t t = 0; t < ref.tris.size(); ++t)
       BOOST_REQUIRE_EQUAL(swapped[t], ref.tri_group[t] == 2 ? 3 : ref.tri_group[t] == 3 ? 2 : ref.tri_group[t]);
   }
-  write_hand_su2(ref, d.file("hand.su2"), {{2, "inflow"}, {3, "outflow"}, {4, "symmetry"}, {5, "side"}, {6, "floor"}, {7, "top"}});
+  write_hand_su2(ref, d.file("hand.su2"),
+                 {{2, "inflow"}, {3, "outflow"}, {4, "symmetry"}, {5, "side"}, {6, "floor"}, {7, "top"}});
   expect_cube(read_su2(d.file("hand.su2")), ref, parse_tag_rules({"side=5", "TOP=7"}));
 }
 
@@ -230,12 +236,18 @@ BOOST_AUTO_TEST_CASE(bad_meshes_are_refused_naming_the_place) {
     expect_refused([&] { check(m); }, {"node 65 at (2, 2, 2)", "in no tetrahedron"});
   }
   // A boundary name that is no tag of docs/wings.md: refused with the hint, accepted with --tag.
-  write_hand_su2(ref, d.file("names.su2"), {{2, "farfield"}, {3, "outflow"}, {4, "root_wall"}, {5, "far_wall"}, {6, "floor"}, {7, "ceiling"}});
+  write_hand_su2(ref, d.file("names.su2"),
+                 {{2, "farfield"}, {3, "outflow"}, {4, "root_wall"}, {5, "far_wall"}, {6, "floor"}, {7, "ceiling"}});
   expect_refused([&] { map_tags(read_su2(d.file("names.su2")), {}); }, {"'farfield'", "--tag farfield=TAG"});
   BOOST_TEST(map_tags(read_su2(d.file("names.su2")), parse_tag_rules({"farfield=2"})).tri_tags.size() == 108u);
-  expect_refused([&] { map_tags(read_su2(d.file("names.su2")), parse_tag_rules({"farfeild=2", "farfield=2"})); }, {"no boundary group"});
+  expect_refused(
+      [&] {
+        map_tags(read_su2(d.file("names.su2")), parse_tag_rules({"farfeild=2", "farfield=2"}));
+      },
+      {"no boundary group"});
   // Truncated files, in every format: cut in the middle of the nodes or elements.
-  for (const auto& [version, binary] : std::vector<std::pair<std::string, bool>>{{"2.2", false}, {"2.2", true}, {"4.1", false}, {"4.1", true}}) {
+  for (const auto& [version, binary] :
+       std::vector<std::pair<std::string, bool>>{{"2.2", false}, {"2.2", true}, {"4.1", false}, {"4.1", true}}) {
     const std::string f = d.file("t" + version + (binary ? "b" : "a") + ".msh");
     for (double share : {0.3, 0.7, 0.95}) {
       write_volume_mesh(ref, f, version, binary);
@@ -294,7 +306,8 @@ BOOST_AUTO_TEST_CASE(wing_nodes_match_by_position_and_come_first) {
   for (std::size_t t = 0; t < w.tris.size(); ++t) {
     const auto& f = r.topology.boundary_faces[t];
     const auto& g = w.tris[t];
-    const bool reversed = (f[0] == g[0] && f[1] == g[2] && f[2] == g[1]) || (f[0] == g[1] && f[1] == g[0] && f[2] == g[2]) ||
+    const bool reversed = (f[0] == g[0] && f[1] == g[2] && f[2] == g[1]) ||
+                          (f[0] == g[1] && f[1] == g[0] && f[2] == g[2]) ||
                           (f[0] == g[2] && f[1] == g[1] && f[2] == g[0]);
     BOOST_TEST(reversed, "boundary face " << t);
     BOOST_TEST(r.topology.boundary_tags[t] == 1);
@@ -304,10 +317,12 @@ BOOST_AUTO_TEST_CASE(wing_nodes_match_by_position_and_come_first) {
   // somewhere else entirely (100 m away).
   auto moved = w;
   moved.nodes[5].y() += 1e-3;
-  expect_refused([&] { match_wing(m, tags, moved, default_match_tolerance(w)); }, {"worst distance 0.001", "wing-surface node 5"});
+  expect_refused([&] { match_wing(m, tags, moved, default_match_tolerance(w)); },
+                 {"worst distance 0.001", "wing-surface node 5"});
   auto fewer = w;
   fewer.nodes.pop_back();
-  expect_refused([&] { match_wing(m, tags, fewer, default_match_tolerance(w)); }, {"which is no node of the wing surface"});
+  expect_refused([&] { match_wing(m, tags, fewer, default_match_tolerance(w)); },
+                 {"which is no node of the wing surface"});
   auto far = w;
   for (auto& p : far.nodes) p.x() += 100.0;
   expect_refused([&] { match_wing(m, tags, far, default_match_tolerance(w)); }, {"worst distance 100"});

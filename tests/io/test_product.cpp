@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(atomic_write_leaves_nothing_until_commit) {
     OutputFile out(path, "del.test", 1, prov);
     out.root().write("x", std::vector<double>{1, 2, 3});
     BOOST_TEST(!fs::exists(path));  // only the temporary exists while writing
-  }  // destroyed without commit: as after an exception
+  }                                 // destroyed without commit: as after an exception
   BOOST_TEST(!fs::exists(path));
   BOOST_TEST(fs::is_empty(d.path()));  // temporary removed too
   {
@@ -82,10 +82,12 @@ BOOST_AUTO_TEST_CASE(truncated_and_foreign_files_are_refused) {
     out.commit();
   }
   fs::resize_file(path, fs::file_size(path) / 2);
-  expect_bad_input([&] {
-    InputFile in(path, "del.test", 1);
-    (void)in.root().read<double>("x");
-  }, "t.h5");
+  expect_bad_input(
+      [&] {
+        InputFile in(path, "del.test", 1);
+        (void)in.root().read<double>("x");
+      },
+      "t.h5");
   std::ofstream(d.file("text.h5")) << "not hdf5\n";
   expect_bad_input([&] { InputFile(d.file("text.h5"), "del.test", 1); }, "not an HDF5 file");
   expect_bad_input([&] { InputFile(d.file("missing.h5"), "del.test", 1); }, "missing");

@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
   const double per_sweep = (now() - t) / reps;
   const double entries = 2.0 * static_cast<double>(box.edges.rows()) * springs.n_free() / n;
   std::printf("sweep (natural order): %.3f ms, %.1f ns per free node, %.2f ns per neighbour entry (~%.0f per node)\n",
-              1e3 * per_sweep, 1e9 * per_sweep / springs.n_free(), 1e9 * per_sweep / entries, entries / springs.n_free());
+              1e3 * per_sweep, 1e9 * per_sweep / springs.n_free(), 1e9 * per_sweep / entries,
+              entries / springs.n_free());
 
   std::vector<Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), Index{0});
@@ -129,9 +130,10 @@ int main(int argc, char** argv) {
           }
         }
       }
-      std::printf("%s predictor, %2d sweeps/stage: lag <= %.2e of amplitude; %.2f ms per stage (sweeps + velocity + "
-                  "volume check); min volume ratio %.4f\n",
-                  predict ? "with   " : "without", sweeps, worst, 1e3 * t_stage / (5 * steps), min_ratio);
+      std::printf(
+          "%s predictor, %2d sweeps/stage: lag <= %.2e of amplitude; %.2f ms per stage (sweeps + velocity + "
+          "volume check); min volume ratio %.4f\n",
+          predict ? "with   " : "without", sweeps, worst, 1e3 * t_stage / (5 * steps), min_ratio);
     }
   }
   // Tolerance mode through the same motion (the setting that keeps the free stream second order,
@@ -160,8 +162,9 @@ int main(int argc, char** argv) {
           }
         }
       }
-      std::printf("tolerance %.0e, %4d steps/cycle, predictor: %.1f sweeps per stage (steps 6-30), %.2f ms per stage\n", tol,
-                  steps_per_cycle, static_cast<double>(sweeps_done) / (5.0 * (steps - 5)), 1e3 * t_stage / (5 * (steps - 5)));
+      std::printf("tolerance %.0e, %4d steps/cycle, predictor: %.1f sweeps per stage (steps 6-30), %.2f ms per stage\n",
+                  tol, steps_per_cycle, static_cast<double>(sweeps_done) / (5.0 * (steps - 5)),
+                  1e3 * t_stage / (5 * (steps - 5)));
     }
   Points3 v = exact, u(n, 3);
   MeshVelocity mv(n);
@@ -174,6 +177,7 @@ int main(int argc, char** argv) {
   double sink = 0;
   for (int k = 0; k < 20; ++k) sink += check.check(v).min_ratio;
   std::printf("stage velocity %.2f ms, volume check %.2f ms (%.1f ns per cell)%s\n", 1e3 * t_vel,
-              1e3 * (now() - t) / 20, 1e9 * (now() - t) / 20 / static_cast<double>(box.tets.rows()), sink > 0 ? "" : " ");
+              1e3 * (now() - t) / 20, 1e9 * (now() - t) / 20 / static_cast<double>(box.tets.rows()),
+              sink > 0 ? "" : " ");
   return 0;
 }

@@ -54,7 +54,8 @@ Edges unique_edges(const Tets& tets, Index) {
   e.reserve(static_cast<std::size_t>(tets.rows()) * 6);
   for (Index t = 0; t < tets.rows(); ++t)
     for (int a = 0; a < 4; ++a)
-      for (int b = a + 1; b < 4; ++b) e.emplace_back(std::min(tets(t, a), tets(t, b)), std::max(tets(t, a), tets(t, b)));
+      for (int b = a + 1; b < 4; ++b)
+        e.emplace_back(std::min(tets(t, a), tets(t, b)), std::max(tets(t, a), tets(t, b)));
   std::sort(e.begin(), e.end());
   e.erase(std::unique(e.begin(), e.end()), e.end());
   Edges out(static_cast<Eigen::Index>(e.size()), 2);
@@ -81,7 +82,8 @@ std::vector<NodeRole> block_roles(const BoxTets& box, int i0, int i1, int j0, in
       for (int i = 0; i <= box.nx; ++i) {
         const Index n = box.node(i, j, k);
         if (box.on_outer_boundary(n)) roles[static_cast<std::size_t>(n)] = outer;
-        if (i >= i0 && i <= i1 && j >= j0 && j <= j1 && k >= k0 && k <= k1) roles[static_cast<std::size_t>(n)] = NodeRole::prescribed;
+        if (i >= i0 && i <= i1 && j >= j0 && j <= j1 && k >= k0 && k <= k1)
+          roles[static_cast<std::size_t>(n)] = NodeRole::prescribed;
       }
   return roles;
 }

@@ -45,7 +45,8 @@ fluid::BoundaryFaces box_faces(const BoxTets& box, double lx, double ly, double 
     faces.tag.push_back(tag);
   }
   faces.tri.resize(static_cast<Eigen::Index>(tri.size()), 3);
-  for (std::size_t i = 0; i < tri.size(); ++i) faces.tri.row(static_cast<Eigen::Index>(i)) << tri[i][0], tri[i][1], tri[i][2];
+  for (std::size_t i = 0; i < tri.size(); ++i)
+    faces.tri.row(static_cast<Eigen::Index>(i)) << tri[i][0], tri[i][1], tri[i][2];
   faces.kind_of = {{1, fluid::BoundaryKind::far_field}, {2, fluid::BoundaryKind::far_field},
                    {3, fluid::BoundaryKind::slip_wall}, {4, fluid::BoundaryKind::slip_wall},
                    {5, fluid::BoundaryKind::slip_wall}, {6, fluid::BoundaryKind::slip_wall}};
@@ -115,7 +116,8 @@ BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_at_second_order_with_converged_sw
   opt.tolerance = 1e-6;  // sweeps to 1e-6 of the body displacement per stage
   const auto e = deviations(opt);
   const double o1 = std::log2(e[0] / e[1]), o2 = std::log2(e[1] / e[2]);
-  BOOST_TEST_MESSAGE("tolerance 1e-6: deviations " << e[0] << ", " << e[1] << ", " << e[2] << "; orders " << o1 << ", " << o2);
+  BOOST_TEST_MESSAGE("tolerance 1e-6: deviations " << e[0] << ", " << e[1] << ", " << e[2] << "; orders " << o1 << ", "
+                                                   << o2);
   // Second order (the stage velocity is O(dt^2) at the stage-4 mesh, docs/motion-method.md
   // section 4); 1.8 leaves room for the coarse steps not being asymptotic.
   BOOST_TEST(o1 > 1.8);

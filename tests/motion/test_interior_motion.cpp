@@ -53,7 +53,8 @@ std::array<double, 2> run(const Case& c, int steps, const SpringOptions& opt, bo
       const double t = (n + a) * dt;
       c.place_body(std::sin(omega * t), x);
       const auto& r = motion.move_stage(t, x);
-      if (!r.volumes.ok()) BOOST_TEST_MESSAGE("predict " << predict << " step " << n << " t " << t << " " << r.volumes.min_ratio);
+      if (!r.volumes.ok())
+        BOOST_TEST_MESSAGE("predict " << predict << " step " << n << " t " << t << " " << r.volumes.min_ratio);
       BOOST_REQUIRE(r.volumes.ok());
       if (n > 0) eu = std::max(eu, (motion.velocity() - omega * std::cos(omega * t) * map).cwiseAbs().maxCoeff());
     }
@@ -94,8 +95,8 @@ BOOST_AUTO_TEST_CASE(predictor_reduces_the_lag_of_few_sweeps) {
   opt.sweeps = 2;
   const auto with = run(c, 100, opt, true, map), without = run(c, 100, opt, false, map);
   const double amp = map.rowwise().norm().maxCoeff();
-  BOOST_TEST_MESSAGE("2 sweeps/stage, 100 steps/cycle: position lag / amplitude " << with[1] / amp << " with predictor, "
-                                                                                  << without[1] / amp << " without");
+  BOOST_TEST_MESSAGE("2 sweeps/stage, 100 steps/cycle: position lag / amplitude "
+                     << with[1] / amp << " with predictor, " << without[1] / amp << " without");
   BOOST_TEST(with[1] < 0.5 * without[1]);
 }
 

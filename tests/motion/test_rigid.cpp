@@ -24,9 +24,7 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& axis, double angle) {
 }
 
 /// Largest |x_i - expected_i| over all nodes.
-double max_error(const Points3& x, const Points3& expected) {
-  return (x - expected).rowwise().norm().maxCoeff();
-}
+double max_error(const Points3& x, const Points3& expected) { return (x - expected).rowwise().norm().maxCoeff(); }
 
 }  // namespace
 

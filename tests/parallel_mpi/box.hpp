@@ -59,19 +59,22 @@ inline Box make_box(int nx, int ny, int nz, double lx, double ly, double lz, dou
     for (int j = 0; j < ny; ++j)
       for (int s = 0; s < 2; ++s) {
         const int i = s == 0 ? 0 : nx;
-        quad(b.node(i, j, k), b.node(i, j + 1, k), b.node(i, j + 1, k + 1), b.node(i, j, k + 1), s == 0 ? x_min : x_max);
+        quad(b.node(i, j, k), b.node(i, j + 1, k), b.node(i, j + 1, k + 1), b.node(i, j, k + 1),
+             s == 0 ? x_min : x_max);
       }
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i)
       for (int s = 0; s < 2; ++s) {
         const int j = s == 0 ? 0 : ny;
-        quad(b.node(i, j, k), b.node(i + 1, j, k), b.node(i + 1, j, k + 1), b.node(i, j, k + 1), s == 0 ? y_min : y_max);
+        quad(b.node(i, j, k), b.node(i + 1, j, k), b.node(i + 1, j, k + 1), b.node(i, j, k + 1),
+             s == 0 ? y_min : y_max);
       }
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       for (int s = 0; s < 2; ++s) {
         const int k = s == 0 ? 0 : nz;
-        quad(b.node(i, j, k), b.node(i + 1, j, k), b.node(i + 1, j + 1, k), b.node(i, j + 1, k), s == 0 ? z_min : z_max);
+        quad(b.node(i, j, k), b.node(i + 1, j, k), b.node(i + 1, j + 1, k), b.node(i, j + 1, k),
+             s == 0 ? z_min : z_max);
       }
   b.face.resize(static_cast<Eigen::Index>(tri.size()), 3);
   for (std::size_t f = 0; f < tri.size(); ++f)

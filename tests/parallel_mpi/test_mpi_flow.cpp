@@ -215,9 +215,9 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       }
       double dt_diff = 0.0;
       for (int n = 0; n < steps; ++n)
-        dt_diff = std::max(
-            dt_diff, std::abs(par_run.dt[static_cast<std::size_t>(n)] - serial.dt[static_cast<std::size_t>(n)]) /
-                         serial.dt[static_cast<std::size_t>(n)]);
+        dt_diff = std::max(dt_diff,
+                           std::abs(par_run.dt[static_cast<std::size_t>(n)] - serial.dt[static_cast<std::size_t>(n)]) /
+                               serial.dt[static_cast<std::size_t>(n)]);
       const double worst_all = reduce.max(worst), dt_all = reduce.max(dt_diff);
       const double identical_all = reduce.sum(static_cast<double>(identical));
       const double par_seconds = reduce.max(par_run.seconds), halo_seconds = reduce.max(halo.seconds);
@@ -250,8 +250,8 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
           const Run stale = run(m.x, m.tets, local_faces, m.n_owned, no_exchange, no_exchange, false, &serial.dt);
           for (Index l = 0; l < m.n_owned; ++l)
             for (int c = 0; c < 5; ++c)
-              off = std::max(off,
-                             std::abs(stale.w(c, l) - serial.w(c, m.local_to_global[static_cast<std::size_t>(l)])));
+              off =
+                  std::max(off, std::abs(stale.w(c, l) - serial.w(c, m.local_to_global[static_cast<std::size_t>(l)])));
         } catch (const Error&) {
           off = std::numeric_limits<double>::infinity();  // broke down: certainly not the serial answer
         }

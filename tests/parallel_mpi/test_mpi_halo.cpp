@@ -23,9 +23,9 @@ double owner_value(Index global, int comp, int round) { return 10.0 * global + c
 void fill_owned(std::vector<double>& f, const par::RankPart& part, int nc, int round) {
   for (Index l = 0; l < part.n_local(); ++l)
     for (int c = 0; c < nc; ++c)
-      f[static_cast<std::size_t>(l) * nc + c] = l < part.n_owned()
-                                                   ? owner_value(part.local_to_global[static_cast<std::size_t>(l)], c, round)
-                                                   : std::numeric_limits<double>::quiet_NaN();
+      f[static_cast<std::size_t>(l) * nc + c] =
+          l < part.n_owned() ? owner_value(part.local_to_global[static_cast<std::size_t>(l)], c, round)
+                             : std::numeric_limits<double>::quiet_NaN();
 }
 
 /// Count of local entries that differ from the owner's value of `round`.
@@ -33,7 +33,8 @@ Index wrong_entries(const std::vector<double>& f, const par::RankPart& part, int
   Index wrong = 0;
   for (Index l = 0; l < part.n_local(); ++l)
     for (int c = 0; c < nc; ++c)
-      wrong += f[static_cast<std::size_t>(l) * nc + c] != owner_value(part.local_to_global[static_cast<std::size_t>(l)], c, round);
+      wrong += f[static_cast<std::size_t>(l) * nc + c] !=
+               owner_value(part.local_to_global[static_cast<std::size_t>(l)], c, round);
   return wrong;
 }
 
@@ -66,8 +67,9 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
     // Every rank has ghosts from at least one neighbour when there are two ranks or more, and
     // the outermost layer is not empty.
     check(part.n_local() > part.n_owned() && !part.neighbours.empty(), where + ": the rank holds ghosts");
-    check(part.layer_offsets[static_cast<std::size_t>(layers) + 1] > part.layer_offsets[static_cast<std::size_t>(layers)],
-          where + ": outermost ghost layer is not empty");
+    check(
+        part.layer_offsets[static_cast<std::size_t>(layers) + 1] > part.layer_offsets[static_cast<std::size_t>(layers)],
+        where + ": outermost ghost layer is not empty");
     par::MpiHalo halo(comm, part, 5);
     for (int nc : {1, 5}) {
       const std::string what = where + ", " + std::to_string(nc) + " components";
@@ -86,16 +88,37 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       Index wrong = 0;
       for (Index l = part.n_owned(); l < part.n_local(); ++l)
         for (int c = 0; c < nc; ++c)
-          wrong += f[static_cast<std::size_t>(l) * nc + c] != owner_value(part.local_to_global[static_cast<std::size_t>(l)], c, 7);
+          wrong += f[static_cast<std::size_t>(l) * nc + c] !=
+                   owner_value(part.local_to_global[static_cast<std::size_t>(l)], c, 7);
       check(wrong == 0, what + ": ghosts carry the values at begin (" + std::to_string(wrong) + " wrong)");
     }
     // Misuse is refused with exit 3 before any message is posted.
     std::vector<double> g(static_cast<std::size_t>(part.n_local()) * 6);
-    check(refused([&] { halo.begin({g.data(), 6, part.n_local()}); }, Exit::bad_input), where + ": 6 components refused");
-    check(refused([&] { halo.begin({g.data(), 1, part.n_local() - 1}); }, Exit::bad_input), where + ": wrong node count refused");
-    check(refused([&] { halo.end({g.data(), 1, part.n_local()}); }, Exit::bad_input), where + ": end without begin refused");
+    check(refused(
+              [&] {
+                halo.begin({g.data(), 6, part.n_local()});
+              },
+              Exit::bad_input),
+          where + ": 6 components refused");
+    check(refused(
+              [&] {
+                halo.begin({g.data(), 1, part.n_local() - 1});
+              },
+              Exit::bad_input),
+          where + ": wrong node count refused");
+    check(refused(
+              [&] {
+                halo.end({g.data(), 1, part.n_local()});
+              },
+              Exit::bad_input),
+          where + ": end without begin refused");
     halo.begin({g.data(), 1, part.n_local()});
-    check(refused([&] { halo.begin({g.data(), 1, part.n_local()}); }, Exit::bad_input), where + ": second begin refused");
+    check(refused(
+              [&] {
+                halo.begin({g.data(), 1, part.n_local()});
+              },
+              Exit::bad_input),
+          where + ": second begin refused");
     halo.end({g.data(), 1, part.n_local()});
   }
   // A partition for another rank count: rank N-1's part of N+1 slabs names rank N, which does
@@ -128,8 +151,8 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
     const double worst = reduce.max(us);
     const double ghosts = reduce.max(static_cast<double>(part.n_local() - part.n_owned()));
     std::ostringstream os;
-    os << "timing: " << big.x.rows() << " nodes, up to " << ghosts << " ghosts per rank, 5 components: "
-       << worst << " us per exchange (slowest rank, mean of " << reps << ")";
+    os << "timing: " << big.x.rows() << " nodes, up to " << ghosts << " ghosts per rank, 5 components: " << worst
+       << " us per exchange (slowest rank, mean of " << reps << ")";
     check.note(os.str());
   }
 }

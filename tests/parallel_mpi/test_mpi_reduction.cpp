@@ -56,7 +56,8 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
   const double lo = reduce.min(mine), hi = reduce.max(mine);
   check(same_bits(lo, 2.5 - (n - 1) * (n - 1) / 7.0), "min is the last rank's value");
   check(same_bits(hi, 2.5), "max is rank 0's value");
-  check(same_bits(reduce.min(lo), reduce.max(lo)) && same_bits(reduce.min(hi), reduce.max(hi)), "min/max identical on all ranks");
+  check(same_bits(reduce.min(lo), reduce.max(lo)) && same_bits(reduce.min(hi), reduce.max(hi)),
+        "min/max identical on all ranks");
   check(reduce.min(std::numeric_limits<double>::infinity()) == std::numeric_limits<double>::infinity(), "min of +inf");
 
   // Element-wise sum of 9 values per rank, expected in rank order.

@@ -72,7 +72,8 @@ BOOST_AUTO_TEST_CASE(slabs_layers_and_lists) {
           for (Index i : front)
             for (Index j : nb[i])
               if (!seen.count(j)) next.insert(j);
-          std::set<Index> got(rp.local_to_global.begin() + rp.layer_offsets[l], rp.local_to_global.begin() + rp.layer_offsets[l + 1]);
+          std::set<Index> got(rp.local_to_global.begin() + rp.layer_offsets[l],
+                              rp.local_to_global.begin() + rp.layer_offsets[l + 1]);
           BOOST_TEST((got == next), "rank " << r << " layer " << l);
           seen.insert(next.begin(), next.end());
           front.assign(next.begin(), next.end());

@@ -43,7 +43,8 @@ BOOST_AUTO_TEST_CASE(partition_program_and_lineage) {
   std::string err;
   const std::string part = d.file("part-2x1.h5");
   BOOST_REQUIRE(run_program(bin + "/partition " + mesh + " --parts 2 --ghost-layers 1 -o " + part, &err) == 0);
-  const del::io::InputFile m(mesh, del::io::schema::mesh), o(other, del::io::schema::mesh), pf(part, del::io::schema::partition);
+  const del::io::InputFile m(mesh, del::io::schema::mesh), o(other, del::io::schema::mesh),
+      pf(part, del::io::schema::partition);
   const auto p = del::par::read_partition(pf, &m, 2);
   BOOST_TEST(p.n_parts == 2);
   BOOST_TEST(p.ranks[0].n_owned() + p.ranks[1].n_owned() == 12);

@@ -43,7 +43,8 @@ int main() {
     out.root().write("shapes", shapes, {k, n_nodes, 5});
     std::vector<std::string> labels;
     std::vector<double> freq;
-    for (std::size_t m = 0; m < k; ++m) labels.push_back(std::string(1, 'M').append(std::to_string(m + 1))), freq.push_back(5.0 * (m + 1));
+    for (std::size_t m = 0; m < k; ++m)
+      labels.push_back(std::string(1, 'M').append(std::to_string(m + 1))), freq.push_back(5.0 * (m + 1));
     out.root().write_strings("labels", labels);
     out.root().write("frequency_hz", freq);
     const auto g = out.root().create_group("mass");
@@ -66,7 +67,8 @@ int main() {
       const double x = a * std::sin(2 * pi * 5.0 * t);
       h.add_series(std::vector<double>{t, x, 0.1 * x});
       if (n % every == 0) {
-        for (std::size_t m = 0; m < k; ++m) v[5 * m + 2] = a * 2 * pi * 5.0 * (m + 1) * std::cos(2 * pi * 5.0 * (m + 1) * t) / (m + 1);
+        for (std::size_t m = 0; m < k; ++m)
+          v[5 * m + 2] = a * 2 * pi * 5.0 * (m + 1) * std::cos(2 * pi * 5.0 * (m + 1) * t) / (m + 1);
         h.add_state(t, q, v);
       }
     }

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   const std::string kind = argv[1], dir = argv[4];
   const double mach = std::stod(argv[2]), rho = std::stod(argv[3]);
   std::filesystem::create_directories(dir);
-  const std::string config = "mach = " + std::to_string(mach) + "\ndensity = " + std::to_string(rho) + "\nkind = \"" + kind + "\"\n";
+  const std::string config =
+      "mach = " + std::to_string(mach) + "\ndensity = " + std::to_string(rho) + "\nkind = \"" + kind + "\"\n";
   const del::io::Provenance prov{"synthetic_run", "synthetic_run " + kind, config};
   {
     del::io::OutputFile w(dir + "/wing.h5", del::io::schema::wing, prov);

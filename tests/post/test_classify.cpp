@@ -46,7 +46,8 @@ BOOST_AUTO_TEST_CASE(student_t_and_normal_quantiles_match_tables) {
 
 BOOST_AUTO_TEST_CASE(growth_rate_of_exponential_envelopes_is_exact) {
   for (double s : {-0.8, -0.1, 0.05, 0.5}) {
-    const auto sig = make(5.0, 30, 40, [&](double t) { return 1e-3 * std::exp(s * t); }, 0.02);
+    const auto sig = make(
+        5.0, 30, 40, [&](double t) { return 1e-3 * std::exp(s * t); }, 0.02);
     const auto fit = fit_growth(envelope(sig.t, sig.x));
     // Half-swings of A e^{st} cos(wt + p) grow by exactly e^{s T/2} each, and the parabolic
     // refinement errs by the same fraction at every extremum: the slope is exact to round-off.
@@ -135,7 +136,8 @@ BOOST_AUTO_TEST_CASE(modal_flags) {
   BOOST_TEST(v.chimney);
   BOOST_TEST(v.single_dof);
   BOOST_TEST(!v.bending_torsion);
-  for (std::size_t i = 0; i < m.time.size(); ++i) m.energy[3 * i] = 1.0, m.energy[3 * i + 1] = 0.6, m.energy[3 * i + 2] = 0.0;
+  for (std::size_t i = 0; i < m.time.size(); ++i)
+    m.energy[3 * i] = 1.0, m.energy[3 * i + 1] = 0.6, m.energy[3 * i + 2] = 0.0;
   v = classify(sig.t, sig.x, sig.y, &m, o);
   BOOST_TEST(v.bending_torsion);
   BOOST_TEST(!v.single_dof);
@@ -188,11 +190,13 @@ BOOST_AUTO_TEST_CASE(damping_and_growth_recovered_under_noise) {
   const double zeta = 0.03, fn = 3.0, wn = 2 * pi * fn, fd = fn * std::sqrt(1 - zeta * zeta);
   ClassifyOptions o;
   o.window_cycles = 12;
-  const auto d = make(fd, 15, 40, [&](double t) { return 1e-3 * std::exp(-zeta * wn * t); }, 0.0, 1e-5);
+  const auto d = make(
+      fd, 15, 40, [&](double t) { return 1e-3 * std::exp(-zeta * wn * t); }, 0.0, 1e-5);
   const auto vd = classify(d.t, d.x, d.y, nullptr, o);
   BOOST_TEST(vd.cls == "stable");
   BOOST_TEST(vd.plunge.damping_ratio == zeta, boost::test_tools::tolerance(0.05));
-  const auto g = make(fd, 15, 40, [&](double t) { return 1e-3 * std::exp(0.4 * t); }, 0.0, 1e-5);
+  const auto g = make(
+      fd, 15, 40, [&](double t) { return 1e-3 * std::exp(0.4 * t); }, 0.0, 1e-5);
   const auto vg = classify(g.t, g.x, g.y, nullptr, o);
   BOOST_TEST(vg.cls == "unstable");
   BOOST_TEST(vg.plunge.fit.rate == 0.4, boost::test_tools::tolerance(0.05));

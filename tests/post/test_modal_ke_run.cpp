@@ -12,13 +12,16 @@ using del::test::run_program;
 BOOST_AUTO_TEST_CASE(modal_energies_of_a_structure_only_run) {
   const del::test::TempDir d("mke-run");
   const std::string bin = DEL_BIN_DIR, w = d.file("wing.h5"), m = d.file("modes.h5");
-  BOOST_REQUIRE(run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + w) == 0);
+  BOOST_REQUIRE(
+      run_program(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + w) == 0);
   // Every free freedom of the tiny plate: 35 free nodes x 5.
   BOOST_REQUIRE(run_program(bin + "/modes " + w + " --count 175 -q -o " + m) == 0);
   // Kick in mode 2 (1T) with physical masses, so the run's mass is the modes' mass.
   const std::string run = d.file("run");
-  BOOST_REQUIRE(run_program(bin + "/delrun --structure-only " + w + " " + m + " --kick-mode 2 --kick-velocity 0.01 --duration 0.01 "
-                   "--rotary-scaling 1 --in-plane-scaling 1 --state-every 50 -q -o " + run) == 0);
+  BOOST_REQUIRE(run_program(bin + "/delrun --structure-only " + w + " " + m +
+                            " --kick-mode 2 --kick-velocity 0.01 --duration 0.01 "
+                            "--rotary-scaling 1 --in-plane-scaling 1 --state-every 50 -q -o " +
+                            run) == 0);
   const std::string mk = d.file("mke.h5");
   BOOST_REQUIRE(run_program(bin + "/modal-ke " + run + "/history.h5 " + m + " --modes 175 -q -o " + mk) == 0);
   const del::io::InputFile f(mk, del::io::schema::modal_ke);

@@ -49,9 +49,9 @@ void write_case(const TempDir& c, const std::string& wing_of_history, int n_samp
   del::io::HistoryWriter out(c.file("history.h5"), layout, prov, {{"wing", &hw}}, 64);
   const double a = 1 / std::sqrt(3.0), b = 1 / std::sqrt(6.0), w1 = 2 * pi * 2.0, w2 = 2 * pi * 7.0;
   for (int i = 0; i < n_samples; ++i) {
-    const double t = i * 0.01;  // 20 s, 40 cycles of mode 1
+    const double t = i * 0.01;                                             // 20 s, 40 cycles of mode 1
     const double e1 = 1e-2 * std::exp(-0.05 * t) * w1 * std::cos(w1 * t);  // eta_dot_1
-    const double e2 = 1e-3 * w2 * std::cos(w2 * t);                         // eta_dot_2
+    const double e2 = 1e-3 * w2 * std::cos(w2 * t);                        // eta_dot_2
     const double plunge = 1e-2 * std::exp(-0.05 * t) * std::sin(w1 * t);
     out.add_series(std::vector<double>{t, plunge, 0.1 * plunge});
     const double v0 = a * e1 + b * e2, v1 = a * e1 - 2 * b * e2;
@@ -64,7 +64,8 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
   TempDir c("post");
   write_case(c, "wing.h5");
   const std::string bin = DEL_BIN_DIR;
-  BOOST_REQUIRE(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5") + " -q") == 0);
+  BOOST_REQUIRE(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " +
+                            c.file("mke.h5") + " -q") == 0);
   del::io::InputFile mk(c.file("mke.h5"), del::io::schema::modal_ke);
   const auto v = mk.root().read<double>("modal_velocity", {2000, 2});
   const auto un = mk.root().read<double>("uncaptured_fraction", {2000, 1});
@@ -75,7 +76,8 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
     BOOST_TEST(v[2 * i + 1] == 1e-3 * w2 * std::cos(w2 * t), boost::test_tools::tolerance(1e-9));
     BOOST_TEST(std::abs(un[i]) < 1e-9);  // two freedoms, two modes: nothing missed
   }
-  BOOST_REQUIRE(run_program(bin + "/classify " + c.file("history.h5") + " " + c.file("mke.h5") + " -o " + c.file("v.json") + " -q > /dev/null") == 0);
+  BOOST_REQUIRE(run_program(bin + "/classify " + c.file("history.h5") + " " + c.file("mke.h5") + " -o " +
+                            c.file("v.json") + " -q > /dev/null") == 0);
   std::ifstream in(c.file("v.json"));
   const auto j = nlohmann::json::parse(in);
   // The first mode decays but the second keeps its amplitude: with the modal energies the run
@@ -87,7 +89,8 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
   BOOST_TEST(j["frequency_hz"].get<double>() == 2.0, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(j["schema"] == "del.verdict/1");
   // From the tip response alone the same run is stable.
-  BOOST_REQUIRE(run_program(bin + "/classify " + c.file("history.h5") + " -o " + c.file("v2.json") + " -q > /dev/null") == 0);
+  BOOST_REQUIRE(
+      run_program(bin + "/classify " + c.file("history.h5") + " -o " + c.file("v2.json") + " -q > /dev/null") == 0);
   std::ifstream in2(c.file("v2.json"));
   BOOST_TEST(nlohmann::json::parse(in2)["class"] == "stable");
 }
@@ -97,13 +100,16 @@ BOOST_AUTO_TEST_CASE(inconsistent_inputs_are_refused) {
   write_case(c, "other-wing.h5");
   const std::string bin = DEL_BIN_DIR;
   std::string err;
-  BOOST_TEST(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"), &err) == 3);
+  BOOST_TEST(
+      run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"),
+                  &err) == 3);
   BOOST_TEST(err.find("use modes of the wing the run used") != std::string::npos, err);
   BOOST_TEST(!fs::exists(c.file("mke.h5")));
   BOOST_TEST(run_program(bin + "/classify " + c.file("modes.h5") + " -o " + c.file("v.json"), &err) == 3);
   BOOST_TEST(err.find("expected 'del.history") != std::string::npos, err);
   BOOST_TEST(!fs::exists(c.file("v.json")));
-  BOOST_TEST(run_program(bin + "/classify " + c.file("history.h5") + " --window-cyles=3 -o " + c.file("v.json"), &err) == 2);
+  BOOST_TEST(
+      run_program(bin + "/classify " + c.file("history.h5") + " --window-cyles=3 -o " + c.file("v.json"), &err) == 2);
   BOOST_TEST(err.find("did you mean '--window-cycles'") != std::string::npos, err);
 }
 
@@ -113,7 +119,9 @@ BOOST_AUTO_TEST_CASE(histories_that_cannot_be_analysed) {
   {
     TempDir c("post");
     write_case(c, "wing.h5", 2000, 1500);
-    BOOST_TEST(run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"), &err) == 3);
+    BOOST_TEST(
+        run_program(bin + "/modal-ke " + c.file("history.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"),
+                    &err) == 3);
     BOOST_TEST(err.find("sample 1500 freedom 0 is not finite") != std::string::npos, err);
   }
   {
@@ -122,11 +130,14 @@ BOOST_AUTO_TEST_CASE(histories_that_cannot_be_analysed) {
     write_case(c, "wing.h5", 100);
     del::io::InputFile wing(c.file("wing.h5"), del::io::schema::wing);
     {
-      del::io::HistoryWriter h(c.file("rigid.h5"), del::io::HistoryLayout{{"time", "tip_plunge", "tip_pitch"}, 0, 0, 1.0, 2.0},
-                               prov, {{"wing", &wing}});
+      del::io::HistoryWriter h(c.file("rigid.h5"),
+                               del::io::HistoryLayout{{"time", "tip_plunge", "tip_pitch"}, 0, 0, 1.0, 2.0}, prov,
+                               {{"wing", &wing}});
       h.add_series(std::vector<double>{0.0, 0.0, 0.0});
     }
-    BOOST_TEST(run_program(bin + "/modal-ke " + c.file("rigid.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"), &err) == 3);
+    BOOST_TEST(
+        run_program(bin + "/modal-ke " + c.file("rigid.h5") + " " + c.file("modes.h5") + " -o " + c.file("mke.h5"),
+                    &err) == 3);
     BOOST_TEST(err.find("no structural state") != std::string::npos, err);
   }
   {

@@ -52,8 +52,8 @@ inline std::vector<Row> run(const std::vector<int>& sizes) {
       std::snprintf(buf, sizeof buf, "  %s %.4f (%+.2f %%)", r.label[i].c_str(), r.lambda[i], 100 * r.error[i]);
       line += buf;
     }
-    BOOST_TEST_MESSAGE("Leissa " << n << " x " << n << " cells (" << (n + 1) * (n + 1) << " nodes, "
-                                 << r.seconds << " s):" << line);
+    BOOST_TEST_MESSAGE("Leissa " << n << " x " << n << " cells (" << (n + 1) * (n + 1) << " nodes, " << r.seconds
+                                 << " s):" << line);
     rows.push_back(r);
   }
   return rows;

@@ -12,8 +12,8 @@ namespace del::structure::testing {
 /// y = span from x = le_tip to le_tip + tip_chord; n_chord x n_span cells, each split in two
 /// triangles with alternating diagonals. Nodes (i along the chord, j along the span) are
 /// numbered i + (n_chord + 1) j. `clamp_root` clamps the nodes on y = 0.
-inline PlateMesh trapezoid(double root_chord, double tip_chord, double span, double le_tip, int n_chord,
-                           int n_span, bool clamp_root = true) {
+inline PlateMesh trapezoid(double root_chord, double tip_chord, double span, double le_tip, int n_chord, int n_span,
+                           bool clamp_root = true) {
   const int nx = n_chord + 1, ny = n_span + 1;
   Points3 nodes(nx * ny, 3);
   std::vector<std::uint8_t> clamped(nx * ny, 0);

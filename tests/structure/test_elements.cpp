@@ -95,7 +95,8 @@ struct ConstantCurvature {
   double a = 0.3, b = -0.2, c = 0.5, d = 0.1, e = -0.4, f = 0.05;
   Vec5 operator()(double x, double y) const {
     Vec5 q;
-    q << 0, 0, a * x * x + b * x * y + c * y * y + d * x + e * y + f, -(2 * a * x + b * y + d), -(b * x + 2 * c * y + e);
+    q << 0, 0, a * x * x + b * x * y + c * y * y + d * x + e * y + f, -(2 * a * x + b * y + d),
+        -(b * x + 2 * c * y + e);
     return q;
   }
   Eigen::Vector3d kappa() const { return {-2 * a, -2 * c, -2 * b}; }
@@ -233,10 +234,10 @@ BOOST_AUTO_TEST_CASE(simply_supported_plate_converges_to_kirchhoff_without_locki
       }
       for (del::Index t = 0; t < m.n_tris(); ++t)
         for (int c = 0; c < 3; ++c) f(n_dof_per_node * m.tris(t, c) + Dof::w) += q * triangle_area(m.corners(t)) / 3;
-      const Eigen::VectorXd sol =
-          solve_with(assemble_stiffness(m, mat), fixed, Eigen::VectorXd::Zero(m.n_dofs()), f);
+      const Eigen::VectorXd sol = solve_with(assemble_stiffness(m, mat), fixed, Eigen::VectorXd::Zero(m.n_dofs()), f);
       const del::Index centre = n / 2 + (n + 1) * (n / 2);
-      const double ratio = sol(n_dof_per_node * centre + Dof::w) * mat.bending_stiffness() / (q * a * a * a * a) / coefficient;
+      const double ratio =
+          sol(n_dof_per_node * centre + Dof::w) * mat.bending_stiffness() / (q * a * a * a * a) / coefficient;
       const double error = std::abs(ratio - 1);
       BOOST_TEST_MESSAGE("a/h = " << a / h << ", " << n << " x " << n << ": w_c / w_Kirchhoff = " << ratio);
       BOOST_TEST(error < previous);

@@ -10,7 +10,8 @@ BOOST_AUTO_TEST_CASE(leissa_cantilever_square_plate_converged) {
   for (std::size_t i = 0; i < leissa::reference.size(); ++i) {
     BOOST_TEST_CONTEXT("mode " << i + 1 << " (" << leissa::labels[i] << ")") {
       BOOST_TEST(std::abs(rows.back().error[i]) < 0.01);
-      for (std::size_t r = 1; r < rows.size(); ++r) BOOST_TEST(leissa::converging(rows[r - 1].error[i], rows[r].error[i], i));
+      for (std::size_t r = 1; r < rows.size(); ++r)
+        BOOST_TEST(leissa::converging(rows[r - 1].error[i], rows[r].error[i], i));
       for (const auto& row : rows) BOOST_TEST(row.label[i] == leissa::labels[i]);
     }
   }

@@ -20,7 +20,8 @@ BOOST_AUTO_TEST_CASE(free_plate_has_exactly_six_rigid_body_modes) {
   const EigenPairs p = lowest_eigenpairs(k, mass, 10);
   const double first_elastic = p.values(6);
   BOOST_TEST(first_elastic > 0);
-  for (int i = 0; i < 6; ++i) BOOST_TEST(std::abs(p.values(i)) < 1e-9 * first_elastic, "lambda_" << i << " = " << p.values(i));
+  for (int i = 0; i < 6; ++i)
+    BOOST_TEST(std::abs(p.values(i)) < 1e-9 * first_elastic, "lambda_" << i << " = " << p.values(i));
   BOOST_TEST_MESSAGE("free plate: |lambda_1..6| <= " << p.values.head(6).cwiseAbs().maxCoeff()
                                                      << ", lambda_7 = " << first_elastic << " rad^2/s^2");
 }

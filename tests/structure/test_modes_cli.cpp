@@ -40,7 +40,8 @@ void write_wing(const std::string& path, Omit omit = Omit::nothing, const std::s
   const auto s = out.root().create_group("structure");
   const auto n = static_cast<std::uint64_t>(m.n_nodes()), t = static_cast<std::uint64_t>(m.n_tris());
   s.write("nodes", std::vector<double>(m.nodes.data(), m.nodes.data() + m.nodes.size()), {n, 3});
-  if (omit != Omit::tris) s.write("tris", std::vector<std::int32_t>(m.tris.data(), m.tris.data() + m.tris.size()), {t, 3});
+  if (omit != Omit::tris)
+    s.write("tris", std::vector<std::int32_t>(m.tris.data(), m.tris.data() + m.tris.size()), {t, 3});
   s.write("clamped", m.clamped);
   const auto mat = out.root().create_group("material");
   mat.set_attr("youngs_modulus", 71e9);
@@ -55,7 +56,8 @@ BOOST_AUTO_TEST_CASE(modes_writes_a_valid_modes_file) {
   TempDir d("modes");
   write_wing(d.file("wing.h5"));
   std::string out, err;
-  BOOST_REQUIRE(run_program(modes_program + d.file("wing.h5") + " --count 6 -o " + d.file("modes.h5"), &err, &out) == 0);
+  BOOST_REQUIRE(run_program(modes_program + d.file("wing.h5") + " --count 6 -o " + d.file("modes.h5"), &err, &out) ==
+                0);
   BOOST_TEST(out.find("frequency_Hz") != std::string::npos, out);
   BOOST_TEST(std::regex_search(out, std::regex(R"(\n\s+1\s+6\.8\d+\s.*1B)")), out);  // 1B near 6.86 Hz
   BOOST_TEST(err.find("81 nodes") != std::string::npos, err);

@@ -25,8 +25,8 @@ void check_wing(const testing::Planform& p) {
       std::snprintf(buf, sizeof buf, "  %s %.3f Hz", runs.back().classes[i].label.c_str(), runs.back().frequency(i));
       line += buf;
     }
-    BOOST_TEST_MESSAGE(p.name << " " << n << " x " << n << " cells (" << mesh.n_nodes() << " nodes, "
-                              << timer.seconds() << " s):" << line);
+    BOOST_TEST_MESSAGE(p.name << " " << n << " x " << n << " cells (" << mesh.n_nodes() << " nodes, " << timer.seconds()
+                              << " s):" << line);
   }
   const char* expected[4] = {"1B", "1T", "2B", "2T"};
   for (int i = 0; i < 4; ++i) {

@@ -36,7 +36,8 @@ class MpiCheck {
     double counts[2] = {static_cast<double>(passed_), static_cast<double>(failed_)};
     reduce_.sum(std::span<double>(counts, 2));
     if (reduce_.rank() == 0)
-      std::cout << static_cast<long>(counts[0]) << " passed, " << static_cast<long>(counts[1]) << " failed\n" << std::flush;
+      std::cout << static_cast<long>(counts[0]) << " passed, " << static_cast<long>(counts[1]) << " failed\n"
+                << std::flush;
     return counts[1] > 0 ? 1 : 0;
   }
 

@@ -87,7 +87,8 @@ std::string ProcessStatus::describe() const {
 }
 
 KilledBySignal::KilledBySignal(const std::string& command, const ProcessStatus& status, const std::string& err)
-    : std::runtime_error("`" + command + "` was " + status.describe() + (err.empty() ? "" : "; its stderr:\n" + tail(err))),
+    : std::runtime_error("`" + command + "` was " + status.describe() +
+                         (err.empty() ? "" : "; its stderr:\n" + tail(err))),
       signal_(status.signal) {}
 
 ProcessStatus run_process(const std::string& command, std::string* err, std::string* out) {

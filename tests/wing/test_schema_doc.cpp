@@ -48,7 +48,8 @@ BOOST_AUTO_TEST_CASE(same_input_gives_identical_meshes) {
   // data bit for bit (only uuid, created and paths may differ). Compared by h5diff.
   TempDir d;
   for (const char* name : {"a.h5", "b.h5"}) {
-    const auto r = run_bin("wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + d.file(name));
+    const auto r =
+        run_bin("wingmesh " DEL_SOURCE_DIR "/data/wings/fwing-tdt.toml --resolution tiny -o " + d.file(name));
     BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   }
   for (const char* g : {"/structure", "/surface", "/coupling", "/planform", "/airfoil"}) {

@@ -43,7 +43,7 @@ double thickness_integral(const geometry::WingDefinition& w, double area_ratio_6
   const double cr = w.root_chord_m, s = w.semispan * cr, lam = w.taper, band = w.tip_band * cr;
   auto c = [&](double y) { return cr * (1 - (1 - lam) * y / s); };
   double v = cr * cr * s * (1 + lam + lam * lam) / 3;  // int_0^s c^2 dy, exact
-  const int n = 200000;                               // midpoint rule on the band, error ~1e-10
+  const int n = 200000;                                // midpoint rule on the band, error ~1e-10
   for (int i = 0; i < n; ++i) {
     const double y = s - band + (i + 0.5) * band / n, u = (y - (s - band)) / band;
     v += c(y) * c(y) * (std::sqrt(1 - u * u) - 1) * band / n;
@@ -76,8 +76,8 @@ BOOST_AUTO_TEST_CASE(surfaces_are_closed_oriented_and_hold_the_right_volume) {
       const double v_exact = thickness_integral(w, area_ratio);
       BOOST_TEST_MESSAGE(name << " " << res << ": surface " << s.nodes.rows() << " nodes, " << s.tris.rows()
                               << " triangles, root loop " << s.root_loop.size() << ", angles " << angles.min_deg
-                              << " to " << angles.max_deg << " deg, volume " << v << " vs " << v_exact
-                              << " (" << 100 * (v / v_exact - 1) << " %)");
+                              << " to " << angles.max_deg << " deg, volume " << v << " vs " << v_exact << " ("
+                              << 100 * (v / v_exact - 1) << " %)");
       // Watertight: the only edges used once are the root loop's; none used 3+ times.
       BOOST_TEST(topo.n_nonmanifold == 0);
       BOOST_TEST(topo.n_boundary == static_cast<Index>(s.root_loop.size()));

@@ -26,8 +26,8 @@ const std::string airfoils = DEL_SOURCE_DIR "/data/airfoils";
 BOOST_AUTO_TEST_CASE(good_run_writes_the_product_quickly) {
   TempDir d;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = capture_program(bin + "wingmesh " + wing_dir + "/fx35-tdt.toml -o " + d.file("wing.h5") + " --export-surface " +
-                            d.file("surface.mesh"));
+  const auto r = capture_program(bin + "wingmesh " + wing_dir + "/fx35-tdt.toml -o " + d.file("wing.h5") +
+                                 " --export-surface " + d.file("surface.mesh"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   BOOST_TEST_MESSAGE("wingmesh fx35-tdt coarse: " << seconds << " s\n" << r.out);
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
@@ -68,8 +68,8 @@ BOOST_AUTO_TEST_CASE(root_chord_in_metres_scales_every_length) {
   std::string text = del::test::read_text(wing_dir + "/fx35-tdt.toml");
   text = std::regex_replace(text, std::regex("root_chord_m = 1.0"), "root_chord_m = 2.5");
   { std::ofstream(d.file("big.toml")) << text; }
-  const auto r = capture_program(bin + "wingmesh " + d.file("big.toml") + " --airfoils " + airfoils + " --resolution tiny -o " +
-                            d.file("wing.h5"));
+  const auto r = capture_program(bin + "wingmesh " + d.file("big.toml") + " --airfoils " + airfoils +
+                                 " --resolution tiny -o " + d.file("wing.h5"));
   BOOST_REQUIRE_MESSAGE(r.status == 0, r.err);
   const del::io::InputFile in(d.file("wing.h5"), del::io::schema::wing);
   const auto p = in.root().open_group("planform");
@@ -83,7 +83,7 @@ BOOST_AUTO_TEST_CASE(impossible_input_is_refused_with_exit_3_naming_the_field) {
     const char* what;
     const char* pattern;  // regex on the shipped fx35-tdt.toml
     const char* replacement;
-    const char* needle;   // must appear in the one-line message
+    const char* needle;  // must appear in the one-line message
   };
   const Case cases[] = {
       {"zero root chord", "root_chord_m = 1.0", "root_chord_m = 0.0", "planform.root_chord_m"},
@@ -112,7 +112,8 @@ BOOST_AUTO_TEST_CASE(impossible_input_is_refused_with_exit_3_naming_the_field) {
     if (std::string(c.what) == "TE crossing the LE")  // no taper, a TE sweep that closes the chord
       input = std::regex_replace(changed, std::regex("te_sweep_deg = -11.7"), "te_sweep_deg = -40.0");
     { std::ofstream(d.file("bad.toml")) << input; }
-    const auto r = capture_program(bin + "wingmesh " + d.file("bad.toml") + " --airfoils " + airfoils + " -o " + d.file("wing.h5"));
+    const auto r = capture_program(bin + "wingmesh " + d.file("bad.toml") + " --airfoils " + airfoils + " -o " +
+                                   d.file("wing.h5"));
     BOOST_TEST(r.status == 3, c.what << ": exit " << r.status << ", stderr: " << r.err);
     BOOST_TEST(r.err.find(c.needle) != std::string::npos, c.what << ": stderr: " << r.err);
     BOOST_TEST(r.err.rfind("wingmesh", 0) == 0, c.what << ": message must start with the program name");

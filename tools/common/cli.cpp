@@ -36,7 +36,8 @@ Tool::Tool(std::string name, const std::string& description, const std::string& 
     : name_(std::move(name)), app_(description, name_) {
   app_.set_version_flag("--version", std::string(name_) + " " + del::version + " (git " + del::git_revision + ")");
   app_.add_flag("-q,--quiet", quiet_, "No progress or notes on stderr (results and errors still print)");
-  app_.set_config("--config", "", "TOML file of options (keys are the long option names); "
+  app_.set_config("--config", "",
+                  "TOML file of options (keys are the long option names); "
                   "command-line values override it");
   app_.allow_config_extras(CLI::config_extras_mode::error);
   app_.footer("Examples:\n" + examples + "\n" + exit_status_help());

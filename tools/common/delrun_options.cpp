@@ -10,54 +10,113 @@ void add_delrun_options(CLI::App& app, DelrunCommandLine& cl) {
   auto& co = d.coupled;
   auto& o = d.structure;
   app.add_flag("--structure-only", d.structure_only, "Run the wing plate without air (else a flow run)");
-  app.add_option("inputs", d.inputs, "coupled run: mesh.h5 wing.h5 modes.h5; flow run: mesh.h5 [wing.h5]; "
+  app.add_option("inputs", d.inputs,
+                 "coupled run: mesh.h5 wing.h5 modes.h5; flow run: mesh.h5 [wing.h5]; "
                  "--structure-only: wing.h5 modes.h5")
-      ->required()->expected(1, 3)->check(CLI::ExistingFile);
+      ->required()
+      ->expected(1, 3)
+      ->check(CLI::ExistingFile);
   app.add_option("-o,--output", d.run_dir, "Run folder")->required();
 
   const char* t = "Time (both modes)";
-  app.add_option_function<double>("--duration", [&fo, &co, &o](double v) { fo.duration = co.duration = o.duration = v; },
-                                  "Duration (s). Structure: default --cycles first-bending periods; "
-                                  "flow: end time counted from the first run's start")->group(t);
-  app.add_option_function<double>("--dt", [&fo, &o](double v) { fo.dt = o.dt = v; },
-                                  "Time step (s); default: the stable step (structure) or the step from --cfl (flow)")->group(t);
-  app.add_option_function<double>("--cycles", [&co, &o](double v) { co.cycles = o.cycles = v; },
-                                  "Duration in first-bending periods of modes.h5 [coupled 3, structure-only 10]")->group(t);
+  app.add_option_function<double>(
+         "--duration", [&fo, &co, &o](double v) { fo.duration = co.duration = o.duration = v; },
+         "Duration (s). Structure: default --cycles first-bending periods; "
+         "flow: end time counted from the first run's start")
+      ->group(t);
+  app.add_option_function<double>(
+         "--dt", [&fo, &o](double v) { fo.dt = o.dt = v; },
+         "Time step (s); default: the stable step (structure) or the step from --cfl (flow)")
+      ->group(t);
+  app.add_option_function<double>(
+         "--cycles", [&co, &o](double v) { co.cycles = o.cycles = v; },
+         "Duration in first-bending periods of modes.h5 [coupled 3, structure-only 10]")
+      ->group(t);
 
   const char* cg = "Coupled run";
-  app.add_option("--start-flow", co.start_flow, "Steady rigid-wing flow.h5 to start from (same Mach, speed of sound, gamma, "
-                 "incidence; rescaled exactly to --density) [computed into RUN/steady/]")->check(CLI::ExistingFile)->group(cg);
+  app.add_option("--start-flow", co.start_flow,
+                 "Steady rigid-wing flow.h5 to start from (same Mach, speed of sound, gamma, "
+                 "incidence; rescaled exactly to --density) [computed into RUN/steady/]")
+      ->check(CLI::ExistingFile)
+      ->group(cg);
   app.add_flag("--resume", co.resume, "Continue from the newest valid checkpoint of the run folder")->group(cg);
   app.add_flag("--rigid", co.rigid, "Hold the wing rigid (no structure, fixed mesh): the flow-only path")->group(cg);
-  app.add_option("--checkpoint-every", co.checkpoint_every, "Steps between checkpoints (0: only at the end or a stop)")->capture_default_str()->group(cg);
-  app.add_option("--checkpoint-minutes", co.checkpoint_minutes, "Wall minutes between checkpoints (0: off)")->capture_default_str()->group(cg);
-  app.add_option("--keep-checkpoints", co.keep_checkpoints, "Newest checkpoints kept")->capture_default_str()->group(cg);
-  app.add_option("--max-wall", d.max_wall, "Stop with a checkpoint (exit 4) before this wall time: 3600, 90m, 12h")->group(cg);
-  app.add_option("--status-seconds", co.status_seconds, "Wall seconds between updates of status.json")->capture_default_str()->group(cg);
-  app.add_option("--snapshots-per-cycle", co.snapshots_per_cycle, "Flow snapshots per first-bending cycle (0: none)")->capture_default_str()->group(cg);
-  app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per mesh move")->capture_default_str()->group(cg);
-  app.add_option("--spring-exponent", co.spring_exponent, "Mesh motion: edge stiffness 1/L^p (Batina 1990: 1); 2 keeps the small cells "
-                 "at the wing more rigid, for large wing motions")->capture_default_str()->group(cg);
-  app.add_option("--mesh-update", d.mesh_update, "Mesh motion: 'stage' (every Runge-Kutta stage, docs/method.md 7) or 'step' (once per step: "
-                 "midpoint mesh for every stage, interpolated masses; two geometries and one spring move per step instead of five "
-                 "and four; docs/coupled-run.md)")->capture_default_str()->group(cg);
-  app.add_option("--spring-tolerance", co.spring_tolerance, "Mesh motion: sweep to this relative tolerance instead (0: off)")->capture_default_str()->group(cg);
-  app.add_option("--steady-drop", co.steady_drop, "Start-up: residual drop of the steady flow")->capture_default_str()->group(cg);
-  app.add_option("--steady-max-steps", co.steady_max_steps, "Start-up: step limit of the steady flow")->capture_default_str()->group(cg);
+  app.add_option("--checkpoint-every", co.checkpoint_every, "Steps between checkpoints (0: only at the end or a stop)")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--checkpoint-minutes", co.checkpoint_minutes, "Wall minutes between checkpoints (0: off)")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--keep-checkpoints", co.keep_checkpoints, "Newest checkpoints kept")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--max-wall", d.max_wall, "Stop with a checkpoint (exit 4) before this wall time: 3600, 90m, 12h")
+      ->group(cg);
+  app.add_option("--status-seconds", co.status_seconds, "Wall seconds between updates of status.json")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--snapshots-per-cycle", co.snapshots_per_cycle, "Flow snapshots per first-bending cycle (0: none)")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--spring-sweeps", co.spring_sweeps, "Mesh motion: Gauss-Seidel sweeps per mesh move")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--spring-exponent", co.spring_exponent,
+                 "Mesh motion: edge stiffness 1/L^p (Batina 1990: 1); 2 keeps the small cells "
+                 "at the wing more rigid, for large wing motions")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--mesh-update", d.mesh_update,
+                 "Mesh motion: 'stage' (every Runge-Kutta stage, docs/method.md 7) or 'step' (once per step: "
+                 "midpoint mesh for every stage, interpolated masses; two geometries and one spring move per step "
+                 "instead of five "
+                 "and four; docs/coupled-run.md)")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--spring-tolerance", co.spring_tolerance,
+                 "Mesh motion: sweep to this relative tolerance instead (0: off)")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--steady-drop", co.steady_drop, "Start-up: residual drop of the steady flow")
+      ->capture_default_str()
+      ->group(cg);
+  app.add_option("--steady-max-steps", co.steady_max_steps, "Start-up: step limit of the steady flow")
+      ->capture_default_str()
+      ->group(cg);
   app.add_flag("--no-plot", cl.no_plot, "No response.png at the end")->group(cg);
 
   const char* s = "Structure (coupled and structure-only runs)";
-  app.add_option("--kick-mode", o.kick_mode, "Mode to kick: 1-based index or label (1B, 1T, 2B, ...)")->capture_default_str()->group(s);
-  app.add_option("--kick-velocity", o.kick_velocity, "Peak transverse velocity of the kicked shape (m/s)")->capture_default_str()->group(s);
-  app.add_option("--tip-load", o.tip_load, "Start instead from rest at the static equilibrium under this tip load (N, +z)")->capture_default_str()->group(s);
-  app.add_option("--safety", o.safety, "Fraction of the five-stage bound omega_max dt = 4")->capture_default_str()->group(s);
-  app.add_option("--rotary-scaling", o.rotary_scaling, "Stable-step remedy: factor on the rotary inertia (1 = physical)")->capture_default_str()->group(s);
-  app.add_option("--in-plane-scaling", o.in_plane_scaling, "Stable-step remedy: factor on the in-plane mass (1 = physical)")->capture_default_str()->group(s);
-  app.add_option("--selective-mass", o.in_plane_selective, "Stable-step remedy: selective in-plane mass beta (Olovsson et al. 2005; "
-                 "translations keep their mass; 0 = off)")->capture_default_str()->group(s);
-  app.add_option_function<long>("--state-every", [&co, &o](long v) { co.state_every = o.state_every = v; },
-                                "Steps between samples of the structural state")
-      ->default_str(std::to_string(o.state_every))->group(s);
+  app.add_option("--kick-mode", o.kick_mode, "Mode to kick: 1-based index or label (1B, 1T, 2B, ...)")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option("--kick-velocity", o.kick_velocity, "Peak transverse velocity of the kicked shape (m/s)")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option("--tip-load", o.tip_load,
+                 "Start instead from rest at the static equilibrium under this tip load (N, +z)")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option("--safety", o.safety, "Fraction of the five-stage bound omega_max dt = 4")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option("--rotary-scaling", o.rotary_scaling,
+                 "Stable-step remedy: factor on the rotary inertia (1 = physical)")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option("--in-plane-scaling", o.in_plane_scaling,
+                 "Stable-step remedy: factor on the in-plane mass (1 = physical)")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option("--selective-mass", o.in_plane_selective,
+                 "Stable-step remedy: selective in-plane mass beta (Olovsson et al. 2005; "
+                 "translations keep their mass; 0 = off)")
+      ->capture_default_str()
+      ->group(s);
+  app.add_option_function<long>(
+         "--state-every", [&co, &o](long v) { co.state_every = o.state_every = v; },
+         "Steps between samples of the structural state")
+      ->default_str(std::to_string(o.state_every))
+      ->group(s);
   app.add_flag("--plot", cl.plot, "Also write response.png with pipelines/plot_response.py")->group(s);
   add_flow_options(app, fo, /*with_time_options=*/false);
 }

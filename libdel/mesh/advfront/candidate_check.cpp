@@ -8,13 +8,20 @@ namespace del::advfront {
 
 const char* reject_name(Reject why) {
   switch (why) {
-    case Reject::not_positive: return "not positive";
-    case Reject::face_behind: return "face behind";
-    case Reject::point_near_face: return "new point near a face";
-    case Reject::edge_crosses_front: return "edge crosses front";
-    case Reject::front_crosses_face: return "front crosses face";
-    case Reject::point_near_node: return "new point near a node";
-    case Reject::node_inside: return "node inside";
+    case Reject::not_positive:
+      return "not positive";
+    case Reject::face_behind:
+      return "face behind";
+    case Reject::point_near_face:
+      return "new point near a face";
+    case Reject::edge_crosses_front:
+      return "edge crosses front";
+    case Reject::front_crosses_face:
+      return "front crosses face";
+    case Reject::point_near_node:
+      return "new point near a node";
+    case Reject::node_inside:
+      return "node inside";
   }
   return "?";
 }
@@ -115,7 +122,8 @@ std::optional<Reject> CandidateCheck::check(int fid, const Tet& t, bool new_poin
     }
     if (separated(planes, gv, eps) || plane_separates(t, gv)) return -1;
     for (int k = 0; k < 3; ++k)
-      if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x)) return static_cast<int>(Reject::edge_crosses_front);
+      if (segment_triangle_conflict(t[k], d, gv[0], gv[1], gv[2], x))
+        return static_cast<int>(Reject::edge_crosses_front);
     for (int k = 0; k < 3; ++k)
       for (const auto& nf : new_face_v)
         if (segment_triangle_conflict(gv[k], gv[(k + 1) % 3], nf[0], nf[1], nf[2], x)) {
@@ -165,7 +173,8 @@ std::optional<Reject> CandidateCheck::check(int fid, const Tet& t, bool new_poin
       node_stamp_[n] = stamp_;
       if (n == a || n == b || n == c || n == d) continue;
       const Vec3& p = x[n];
-      if (p.x() < qlo.x() || p.x() > qhi.x() || p.y() < qlo.y() || p.y() > qhi.y() || p.z() < qlo.z() || p.z() > qhi.z())
+      if (p.x() < qlo.x() || p.x() > qhi.x() || p.y() < qlo.y() || p.y() > qhi.y() || p.z() < qlo.z() ||
+          p.z() > qhi.z())
         continue;
       if (new_point && (p - x[d]).squaredNorm() < clear2) return refuse(Reject::point_near_node);
       if (in_closed_tet(x[a], x[b], x[c], x[d], p)) return refuse(Reject::node_inside);

@@ -106,7 +106,11 @@ Vec3 jitter_direction(const std::array<int, 3>& v, int salt) {
 class Mesher {
  public:
   Mesher(const Surface& s, const SizeField& size, const FrontOptions& opt, const Log& log)
-      : size_(size), opt_(opt), log_(log), front_(s, size.growth(), opt.paranoid, opt.debug_path), check_(front_),
+      : size_(size),
+        opt_(opt),
+        log_(log),
+        front_(s, size.growth(), opt.paranoid, opt.debug_path),
+        check_(front_),
         fill_(front_) {
     // The pipeline keeps max_nodes below the packing limit of face_key: more is a caller's bug.
     DEL_CHECK(opt.max_nodes < (1L << 21),
@@ -237,7 +241,7 @@ class Mesher {
       }
     }
     const int n_fixed = front_.n_fixed();
-    bool crowded = false;  // an existing node near the ideal point: do not add one beside it
+    bool crowded = false;         // an existing node near the ideal point: do not add one beside it
     Vec3 visible = Vec3::Zero();  // centre of the candidate nodes
     int n_visible = 0;
     for (int k : near_) {
@@ -250,7 +254,8 @@ class Mesher {
       if (k < n_fixed && v[0] < n_fixed && v[1] < n_fixed && v[2] < n_fixed && q < kBoundaryTetFloor) continue;
       int closes = 0;
       for (int e = 0; e < 3; ++e)
-        closes += std::any_of(closers.begin(), closers.end(), [&](const std::array<int, 2>& c) { return c[0] == e && c[1] == k; });
+        closes += std::any_of(closers.begin(), closers.end(),
+                              [&](const std::array<int, 2>& c) { return c[0] == e && c[1] == k; });
       cand.push_back({q + (q > kCloseBonus ? kCloseBonus * closes : 0.0), k, x[k]});
       visible += x[k];
       ++n_visible;
@@ -428,11 +433,10 @@ class Mesher {
       for (const std::string& line : check_.explanations()) log_.note("  " + line);
     }
     const std::string written = front_.write_neighbourhood(opt_.debug_path, m, 4 * h * (1 + count));
-    DEL_FAIL(compute, "advancing front failed to close a cavity at (" << m.x() << ", " << m.y() << ", " << m.z()
-                                                                      << "), nearest boundary tag " << front_.nearest_tag(m)
-                                                                      << ", after " << recoveries_ << " recoveries ("
-                                                                      << count << " at this place)" << why.str()
-                                                                      << written);
+    DEL_FAIL(compute, "advancing front failed to close a cavity at ("
+                          << m.x() << ", " << m.y() << ", " << m.z() << "), nearest boundary tag "
+                          << front_.nearest_tag(m) << ", after " << recoveries_ << " recoveries (" << count
+                          << " at this place)" << why.str() << written);
   }
 
   struct Cand {
@@ -451,7 +455,7 @@ class Mesher {
   std::vector<int> near_;
   std::vector<Cand> cand_;
   std::vector<std::array<int, 2>> closers_;  // try_face's scratch list
-  long max_recoveries_ = 0;  // opt_.max_recoveries, raised by each refront
+  long max_recoveries_ = 0;                  // opt_.max_recoveries, raised by each refront
   int refronts_ = 0;
   long attempts_ = 0, recoveries_ = 0;
   long cand_count_ = 0;
@@ -489,7 +493,8 @@ void write_debug_vtk(const std::string& path, const std::vector<Vec3>& x, const 
   const std::size_t nc = tris.size() + tets.size();
   out << "CELLS " << nc << " " << 4 * tris.size() + 5 * tets.size() << "\n";
   for (const auto& t : tris) out << "3 " << map[t[0]] << " " << map[t[1]] << " " << map[t[2]] << "\n";
-  for (const auto& t : tets) out << "4 " << map[t[0]] << " " << map[t[1]] << " " << map[t[2]] << " " << map[t[3]] << "\n";
+  for (const auto& t : tets)
+    out << "4 " << map[t[0]] << " " << map[t[1]] << " " << map[t[2]] << " " << map[t[3]] << "\n";
   out << "CELL_TYPES " << nc << "\n";
   for (std::size_t i = 0; i < tris.size(); ++i) out << "5\n";
   for (std::size_t i = 0; i < tets.size(); ++i) out << "10\n";

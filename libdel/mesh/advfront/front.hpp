@@ -30,9 +30,9 @@
 namespace del::advfront {
 
 struct FrontOptions {
-  long max_nodes = 2'000'000;     ///< hard cap while meshing (a packing key needs < 2^21)
-  int max_recoveries = 5;        ///< cavity recoveries; later stuck faces are parked for the pocket fill
-  std::string debug_path;         ///< legacy VTK of the failing neighbourhood ("" = none)
+  long max_nodes = 2'000'000;  ///< hard cap while meshing (a packing key needs < 2^21)
+  int max_recoveries = 5;      ///< cavity recoveries; later stuck faces are parked for the pocket fill
+  std::string debug_path;      ///< legacy VTK of the failing neighbourhood ("" = none)
   /// Tests every new front face exactly against the live faces near it when it is made (about
   /// twice the run time): a front that crosses itself ends in del::Error(compute) naming the
   /// first step that broke it, with the neighbourhood in debug_path (front_state.hpp).
@@ -40,18 +40,18 @@ struct FrontOptions {
 };
 
 struct TetMesh {
-  std::vector<Vec3> nodes;                 ///< boundary nodes first (surface order), then new ones
-  std::vector<std::array<int, 4>> tets;    ///< positively oriented
+  std::vector<Vec3> nodes;               ///< boundary nodes first (surface order), then new ones
+  std::vector<std::array<int, 4>> tets;  ///< positively oriented
   int n_boundary_nodes = 0;
 };
 
 struct FrontStats {
-  long recoveries = 0;     ///< cavity recoveries run
-  long tets_removed = 0;   ///< tetrahedra removed by them
-  long face_attempts = 0;  ///< front faces taken from the queue
-  long pockets_filled = 0; ///< pockets left by parked faces, filled from a kernel point (star_fill.hpp)
-  long pocket_tets = 0;    ///< tetrahedra made by those fills
-  long refronts = 0;       ///< pockets handed back to the front (not star-shaped after growing)
+  long recoveries = 0;      ///< cavity recoveries run
+  long tets_removed = 0;    ///< tetrahedra removed by them
+  long face_attempts = 0;   ///< front faces taken from the queue
+  long pockets_filled = 0;  ///< pockets left by parked faces, filled from a kernel point (star_fill.hpp)
+  long pocket_tets = 0;     ///< tetrahedra made by those fills
+  long refronts = 0;        ///< pockets handed back to the front (not star-shaped after growing)
   double seconds = 0;
 };
 
@@ -60,7 +60,7 @@ TetMesh advance_front(const Surface& s, const SizeField& size, const FrontOption
                       FrontStats* stats = nullptr);
 
 /// Legacy-VTK file of some triangles and tetrahedra (debug output ParaView opens).
-void write_debug_vtk(const std::string& path, const std::vector<Vec3>& x,
-                     const std::vector<std::array<int, 3>>& tris, const std::vector<std::array<int, 4>>& tets);
+void write_debug_vtk(const std::string& path, const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& tris,
+                     const std::vector<std::array<int, 4>>& tets);
 
 }  // namespace del::advfront

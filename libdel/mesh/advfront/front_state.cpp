@@ -20,8 +20,14 @@ Box3 make_box(const Surface& s) {
 }  // namespace
 
 FrontState::FrontState(const Surface& s, double growth, bool paranoid, std::string debug_path)
-    : surface_(s), growth_(growth), paranoid_(paranoid), debug_path_(std::move(debug_path)), bbox_(make_box(s)),
-      face_tree_(bbox_), node_tree_(bbox_), all_tree_(bbox_) {
+    : surface_(s),
+      growth_(growth),
+      paranoid_(paranoid),
+      debug_path_(std::move(debug_path)),
+      bbox_(make_box(s)),
+      face_tree_(bbox_),
+      node_tree_(bbox_),
+      all_tree_(bbox_) {
   n_fixed_ = static_cast<int>(s.nodes.rows());
   x_.reserve(n_fixed_ * 4);
   for (int i = 0; i < n_fixed_; ++i) add_node(s.nodes.row(i).transpose());
@@ -274,9 +280,9 @@ void FrontState::fail_crossing(int id, int g) const {
   const Tri& w = faces_[g].v;
   const Vec3 m = (x_[v[0]] + x_[v[1]] + x_[v[2]]) / 3.0;
   const double h = (x_[v[1]] - x_[v[0]]).norm();
-  DEL_FAIL(compute, "internal error: the advancing front crosses itself (--paranoid): new front face " << id << " ("
-                        << v[0] << " " << v[1] << " " << v[2] << ") crosses front face " << g << " (" << w[0] << " "
-                        << w[1] << " " << w[2] << ") at (" << m.x() << ", " << m.y() << ", " << m.z()
+  DEL_FAIL(compute, "internal error: the advancing front crosses itself (--paranoid): new front face "
+                        << id << " (" << v[0] << " " << v[1] << " " << v[2] << ") crosses front face " << g << " ("
+                        << w[0] << " " << w[1] << " " << w[2] << ") at (" << m.x() << ", " << m.y() << ", " << m.z()
                         << "), nearest boundary tag " << nearest_tag(m) << ", after " << tets_.size() << " tets"
                         << write_neighbourhood(debug_path_, m, 4 * h));
 }

@@ -43,13 +43,13 @@ inline bool same_orientation(const Tri& f, int a, int b, int c) {
 /// A front face: oriented into the unmeshed region.
 struct FrontFace {
   Tri v;
-  int level = 0;               ///< relaxation level of the next attempt (front.cpp)
+  int level = 0;  ///< relaxation level of the next attempt (front.cpp)
   bool alive = true;
   Vec3 centre = Vec3::Zero();  ///< bounding ball, as stored in the face octree
   double radius = 0;
-  double size = -1;            ///< background size at the centroid, once asked (a face is tried ~1.3 times)
+  double size = -1;  ///< background size at the centroid, once asked (a face is tried ~1.3 times)
   double size_bound = std::numeric_limits<double>::infinity();  ///< an upper bound on it, from the face it grew from
-  unsigned gen = 0;            ///< times this id was used: queue entries of an earlier face are stale
+  unsigned gen = 0;  ///< times this id was used: queue entries of an earlier face are stale
 };
 
 struct QueueEntry {
@@ -97,9 +97,7 @@ class FrontState {
   /// The live front face with vertices {a, b, c} (either orientation), or -1.
   [[nodiscard]] int find_face(int a, int b, int c) const;
   /// Is the triangle (either orientation) one of the input surface's?
-  [[nodiscard]] bool is_input_face(const Tri& v) const {
-    return boundary_face_.count(face_key(v[0], v[1], v[2])) > 0;
-  }
+  [[nodiscard]] bool is_input_face(const Tri& v) const { return boundary_face_.count(face_key(v[0], v[1], v[2])) > 0; }
   /// The live front faces joined to `seed` by shared edges (breadth first, deterministic).
   [[nodiscard]] std::vector<int> pocket_of(int seed) const;
   /// The live tetrahedron on the meshed side of front face f, or -1 (an input face).

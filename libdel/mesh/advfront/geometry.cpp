@@ -7,8 +7,8 @@ namespace del::advfront {
 
 double mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const double v = signed_tet_volume(a, b, c, d);
-  const double l2 = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() +
-                    (c - b).squaredNorm() + (d - b).squaredNorm() + (d - c).squaredNorm();
+  const double l2 = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() + (c - b).squaredNorm() +
+                    (d - b).squaredNorm() + (d - c).squaredNorm();
   if (l2 <= 0) return 0;
   const double s = std::cbrt(3.0 * std::abs(v));
   return std::copysign(12.0 * s * s / l2, v);
@@ -40,7 +40,8 @@ double radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) 
   const double det = u.dot(v.cross(w));
   if (det == 0) return 0;
   // Circumcentre offset from a (solve 2 [u v w]^T x = [|u|^2 |v|^2 |w|^2]).
-  const Vec3 x = (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u) + w.squaredNorm() * u.cross(v)) / (2 * det);
+  const Vec3 x =
+      (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u) + w.squaredNorm() * u.cross(v)) / (2 * det);
   const double R = x.norm();
   const double area = 0.5 * (u.cross(v).norm() + u.cross(w).norm() + v.cross(w).norm() + (c - b).cross(d - b).norm());
   const double r = std::abs(det) / 2.0 / area;  // 3V / A with V = |det|/6

@@ -9,10 +9,10 @@
 namespace del::advfront {
 
 struct MeshInfo {
-  int n_fixed_nodes = 0;        ///< leading node block kept in input order
-  std::string fixed_block;      ///< "wing" (tunnel mode) or "surface" (surface-input mode)
-  double growth = 0, h_max = 0; ///< sizing used
-  std::string resolution;       ///< named resolution or "explicit"
+  int n_fixed_nodes = 0;         ///< leading node block kept in input order
+  std::string fixed_block;       ///< "wing" (tunnel mode) or "surface" (surface-input mode)
+  double growth = 0, h_max = 0;  ///< sizing used
+  std::string resolution;        ///< named resolution or "explicit"
 };
 
 /// Every dataset of del.mesh/1 into `out` (not committed).

@@ -10,9 +10,8 @@ namespace {
 // A corrupt or hand-made file must fail here with its name, not later as a wild index.
 void require_node_rows(const io::InputFile& mesh, const char* dataset, const std::vector<std::int32_t>& idx,
                        std::uint64_t n_nodes) {
-  const auto bad = std::find_if(idx.begin(), idx.end(), [&](std::int32_t k) {
-    return k < 0 || static_cast<std::uint64_t>(k) >= n_nodes;
-  });
+  const auto bad = std::find_if(idx.begin(), idx.end(),
+                                [&](std::int32_t k) { return k < 0 || static_cast<std::uint64_t>(k) >= n_nodes; });
   DEL_REQUIRE(bad == idx.end(), mesh.path() << ":/" << dataset << ": node index " << (bad == idx.end() ? 0 : *bad)
                                             << " out of range 0.." << n_nodes << " (the file is damaged)");
 }

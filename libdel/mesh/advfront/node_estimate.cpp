@@ -67,8 +67,7 @@ double inverse_size_integral(const SizeField& size, const Box3& box, int flat_ax
   const Vec3 ext = box.hi - box.lo;
   const double s0 = ext.maxCoeff() / 8;
   int n[3];
-  for (int k = 0; k < 3; ++k)
-    n[k] = k == flat_axis ? 1 : std::max(1, static_cast<int>(std::ceil(ext[k] / s0 - 1e-9)));
+  for (int k = 0; k < 3; ++k) n[k] = k == flat_axis ? 1 : std::max(1, static_cast<int>(std::ceil(ext[k] / s0 - 1e-9)));
   const Vec3 step(ext.x() / n[0], ext.y() / n[1], ext.z() / n[2]);
   std::vector<Box3> stack;
   for (int i = 0; i < n[0]; ++i)

@@ -134,10 +134,10 @@ void BallOctree::split(int k) {
     Node c;
     c.depth = depth;
     c.parent = k;
-    c.box.lo = Eigen::Vector3d((oct & 1) ? mid.x() : b.lo.x(), (oct & 2) ? mid.y() : b.lo.y(),
-                               (oct & 4) ? mid.z() : b.lo.z());
-    c.box.hi = Eigen::Vector3d((oct & 1) ? b.hi.x() : mid.x(), (oct & 2) ? b.hi.y() : mid.y(),
-                               (oct & 4) ? b.hi.z() : mid.z());
+    c.box.lo =
+        Eigen::Vector3d((oct & 1) ? mid.x() : b.lo.x(), (oct & 2) ? mid.y() : b.lo.y(), (oct & 4) ? mid.z() : b.lo.z());
+    c.box.hi =
+        Eigen::Vector3d((oct & 1) ? b.hi.x() : mid.x(), (oct & 2) ? b.hi.y() : mid.y(), (oct & 4) ? b.hi.z() : mid.z());
     nodes_[first + oct] = std::move(c);
   }
   std::vector<Item> items;

@@ -28,9 +28,7 @@ class BallOctree {
   void insert(int id, const Eigen::Vector3d& centre, double radius);
   /// Removes a stored item; does nothing when it is not stored.
   void remove(int id);
-  [[nodiscard]] bool contains(int id) const {
-    return id >= 0 && id < static_cast<int>(slot_.size()) && slot_[id] >= 0;
-  }
+  [[nodiscard]] bool contains(int id) const { return id >= 0 && id < static_cast<int>(slot_.size()) && slot_[id] >= 0; }
   /// Appends to `out` the ids of stored balls that may intersect the box [lo, hi]: every ball
   /// that does, and perhaps one within a float rounding of it (centres and radii are kept in
   /// floats, the radius rounded up to cover the centre's rounding; callers test exactly after).
@@ -88,8 +86,8 @@ class BallOctree {
   float root_lo_[3], root_hi_[3];  // the root's widened box
   std::vector<Item> pool_;         // leaf slabs of bucket_ items
   std::vector<int> free_slabs_;
-  std::vector<int> free_blocks_;   // first ids of 8-node blocks freed by collapse
-  std::vector<int> slot_;          // by id: leaf node holding it, -1 when not stored
+  std::vector<int> free_blocks_;  // first ids of 8-node blocks freed by collapse
+  std::vector<int> slot_;         // by id: leaf node holding it, -1 when not stored
   int bucket_, max_depth_;
   std::size_t count_ = 0;
 };

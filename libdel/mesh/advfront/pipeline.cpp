@@ -33,8 +33,8 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
   {
     std::ostringstream os;
     os << "surface: " << nb << " nodes, " << s.tris.rows() << " triangles, " << res.surface.components
-       << " closed pieces, domain volume " << res.surface.domain_volume << " m^3, sizes " << size.h_min()
-       << " .. " << opt.h_max << " m, growth " << opt.growth << "; about " << res.estimated_nodes << " nodes expected";
+       << " closed pieces, domain volume " << res.surface.domain_volume << " m^3, sizes " << size.h_min() << " .. "
+       << opt.h_max << " m, growth " << opt.growth << "; about " << res.estimated_nodes << " nodes expected";
     log.note(os.str());
   }
   FrontOptions fo;
@@ -46,8 +46,8 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
   {
     std::ostringstream os;
     os << "advancing front: " << res.mesh.nodes.size() << " nodes, " << res.mesh.tets.size() << " tets in "
-       << res.front.seconds << " s (" << res.front.recoveries << " cavity recoveries removing " << res.front.tets_removed
-       << " tets; " << res.front.pockets_filled << " pockets filled from a kernel point with "
+       << res.front.seconds << " s (" << res.front.recoveries << " cavity recoveries removing "
+       << res.front.tets_removed << " tets; " << res.front.pockets_filled << " pockets filled from a kernel point with "
        << res.front.pocket_tets << " tets; " << res.front.refronts << " pockets handed back to the front)";
     log.note(os.str());
   }
@@ -63,7 +63,8 @@ MeshResult mesh_domain(Surface& s, int keep, const MesherOptions& opt, const Log
   }
   const std::vector<int> new_of = renumber(res.mesh, keep);
   std::vector<std::array<int, 3>> tris(s.tris.rows());
-  for (Index t = 0; t < s.tris.rows(); ++t) tris[t] = {new_of[s.tris(t, 0)], new_of[s.tris(t, 1)], new_of[s.tris(t, 2)]};
+  for (Index t = 0; t < s.tris.rows(); ++t)
+    tris[t] = {new_of[s.tris(t, 0)], new_of[s.tris(t, 1)], new_of[s.tris(t, 2)]};
   res.topology = build_topology(res.mesh, tris, s.tags);
   res.quality = quality_report(res.mesh.nodes, res.mesh.tets);
   res.seconds_total = total.seconds();

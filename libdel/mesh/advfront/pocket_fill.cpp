@@ -50,8 +50,10 @@ std::optional<StuckPocket> PocketFill::run() {
           if (inside < 0) continue;
           enclosed.push_back(inside);
         }
-        if (fr.is_input_face(v)) bad_boundary = true;
-        else bad.push_back(f);
+        if (fr.is_input_face(v))
+          bad_boundary = true;
+        else
+          bad.push_back(f);
       }
       // p sees the whole pocket and no node is in a cone, so the cones fill it, unless a
       // piece of front lies across it with all its nodes on the pocket (a tet touching it at

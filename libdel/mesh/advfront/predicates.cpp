@@ -17,17 +17,14 @@ int orient3d(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
   return static_cast<int>(CGAL::orientation(cg(p), cg(q), cg(r), cg(s)));
 }
 
-bool collinear(const Vec3& p, const Vec3& q, const Vec3& r) {
-  return CGAL::collinear(cg(p), cg(q), cg(r));
-}
+bool collinear(const Vec3& p, const Vec3& q, const Vec3& r) { return CGAL::collinear(cg(p), cg(q), cg(r)); }
 
 bool segment_triangle_conflict(int p, int q, int u, int v, int w, const std::vector<Vec3>& x) {
   const bool pu = (p == u || p == v || p == w);
   const bool qu = (q == u || q == v || q == w);
   if (pu && qu) return false;  // the segment is an edge of the triangle
   if (!pu && !qu) {
-    return CGAL::do_intersect(K::Segment_3(cg(x[p]), cg(x[q])),
-                              K::Triangle_3(cg(x[u]), cg(x[v]), cg(x[w])));
+    return CGAL::do_intersect(K::Segment_3(cg(x[p]), cg(x[q])), K::Triangle_3(cg(x[u]), cg(x[v]), cg(x[w])));
   }
   // One shared vertex s; the segment leaves it towards o. Out of the triangle's plane it meets
   // the plane only at s. In the plane it enters the triangle iff o lies in the closed angle of

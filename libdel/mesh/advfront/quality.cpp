@@ -41,7 +41,8 @@ QualityReport quality_report(const std::vector<Vec3>& x, const std::vector<std::
     q.cell_radius_ratio[t] = rr;
     sum_rr += rr;
     q.min_radius_ratio = std::min(q.min_radius_ratio, rr);
-    ++q.radius_ratio_hist[std::clamp(static_cast<int>(rr * QualityReport::kRatioBins), 0, QualityReport::kRatioBins - 1)];
+    ++q.radius_ratio_hist[std::clamp(static_cast<int>(rr * QualityReport::kRatioBins), 0,
+                                     QualityReport::kRatioBins - 1)];
   }
   q.mean_radius_ratio = sum_rr / n;
   q.share_under_10deg = static_cast<double>(under10) / n;

@@ -7,8 +7,7 @@
 
 namespace del::advfront {
 
-SizeField::SizeField(std::vector<Eigen::Vector3d> points, std::vector<double> sizes, double growth,
-                     double h_max)
+SizeField::SizeField(std::vector<Eigen::Vector3d> points, std::vector<double> sizes, double growth, double h_max)
     : growth_(growth), h_max_(h_max) {
   // The callers build the points and sizes and check the user's growth and largest size
   // (run_advfront.cpp): a violation here is a bug, not bad input.

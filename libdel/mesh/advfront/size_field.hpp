@@ -28,7 +28,7 @@ class SizeField {
   struct Node {
     Eigen::Vector3d lo, hi;
     double min_h;
-    int begin, end;      // range of pts_
+    int begin, end;  // range of pts_
     int left = -1, right = -1;
   };
   int build(int begin, int end, int depth);

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace del::advfront {
 
 Vec3 view_point(const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& faces) {

@@ -10,10 +10,10 @@
 namespace del::advfront {
 
 struct Surface {
-  Points3 nodes;               ///< n x 3, metres
-  Tris tris;                   ///< m x 3, 0-based
-  std::vector<int> tags;       ///< m, one per triangle (> 0)
-  std::string source;          ///< file it came from (for messages)
+  Points3 nodes;          ///< n x 3, metres
+  Tris tris;              ///< m x 3, 0-based
+  std::vector<int> tags;  ///< m, one per triangle (> 0)
+  std::string source;     ///< file it came from (for messages)
 };
 
 /// MEDIT .mesh (ASCII): sections Dimension 3, Vertices, Triangles (v1 v2 v3 ref). Other

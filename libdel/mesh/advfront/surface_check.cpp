@@ -53,7 +53,8 @@ SurfaceReport check_and_orient(Surface& s, const SurfaceCheckOptions& opt, const
   for (int t = 0; t < nt; ++t) {
     const int a = s.tris(t, 0), b = s.tris(t, 1), c = s.tris(t, 2);
     DEL_REQUIRE(a != b && b != c && a != c, s.source << ": " << where_tri(s, t) << " repeats a vertex");
-    DEL_REQUIRE(!collinear(x[a], x[b], x[c]), s.source << ": " << where_tri(s, t) << " is degenerate (its vertices are collinear)");
+    DEL_REQUIRE(!collinear(x[a], x[b], x[c]),
+                s.source << ": " << where_tri(s, t) << " is degenerate (its vertices are collinear)");
     used[a] = used[b] = used[c] = 1;
   }
   for (int i = 0; i < nn; ++i)
@@ -115,11 +116,10 @@ SurfaceReport check_and_orient(Surface& s, const SurfaceCheckOptions& opt, const
   for (const Vec3& p : x) o += p;
   o /= nn;
   std::vector<double> vol(roots.size(), 0.0);
-  for (int t = 0; t < nt; ++t)
-    vol[comp[t]] += signed_tet_volume(o, x[s.tris(t, 0)], x[s.tris(t, 1)], x[s.tris(t, 2)]);
-  const int outer = static_cast<int>(std::max_element(vol.begin(), vol.end(), [](double a, double b) {
-                                       return std::abs(a) < std::abs(b);
-                                     }) - vol.begin());
+  for (int t = 0; t < nt; ++t) vol[comp[t]] += signed_tet_volume(o, x[s.tris(t, 0)], x[s.tris(t, 1)], x[s.tris(t, 2)]);
+  const int outer = static_cast<int>(
+      std::max_element(vol.begin(), vol.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }) -
+      vol.begin());
   if (vol[outer] < 0) {
     rep.flipped = true;
     for (int t = 0; t < nt; ++t) std::swap(s.tris(t, 1), s.tris(t, 2));
@@ -228,9 +228,9 @@ SurfaceReport check_and_orient(Surface& s, const SurfaceCheckOptions& opt, const
     }
   }
   if (worst_node >= 0 && rep.min_feature_ratio < opt.min_feature_ratio) {
-    DEL_FAIL(bad_input, s.source << ": smallest feature too small for the sizes: the gap between " << where_node(s, worst_node)
-                                 << " and " << where_tri(s, worst_tri) << " is " << worst_gap << " m, "
-                                 << rep.min_feature_ratio << " times the local surface size "
+    DEL_FAIL(bad_input, s.source << ": smallest feature too small for the sizes: the gap between "
+                                 << where_node(s, worst_node) << " and " << where_tri(s, worst_tri) << " is "
+                                 << worst_gap << " m, " << rep.min_feature_ratio << " times the local surface size "
                                  << rep.node_size[worst_node] << " m (at least " << opt.min_feature_ratio
                                  << " is needed); refine the surface there");
   }

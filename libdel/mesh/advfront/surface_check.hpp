@@ -17,11 +17,11 @@ struct SurfaceCheckOptions {
 };
 
 struct SurfaceReport {
-  int components = 0;            ///< closed surface pieces (box, bodies)
-  bool flipped = false;          ///< the input was inward-oriented as a whole and was flipped
-  double domain_volume = 0;      ///< m^3, outer volume minus enclosed bodies
-  double min_feature_ratio = 0;  ///< smallest gap / local size found
-  std::vector<double> node_size; ///< mean incident edge length per surface node, m
+  int components = 0;             ///< closed surface pieces (box, bodies)
+  bool flipped = false;           ///< the input was inward-oriented as a whole and was flipped
+  double domain_volume = 0;       ///< m^3, outer volume minus enclosed bodies
+  double min_feature_ratio = 0;   ///< smallest gap / local size found
+  std::vector<double> node_size;  ///< mean incident edge length per surface node, m
 };
 
 /// Node coordinates and a short description "node i (x, y, z)" for messages.

@@ -66,9 +66,9 @@ void check_indices(const Surface& s) {
   const long n = s.nodes.rows();
   for (Index t = 0; t < s.tris.rows(); ++t) {
     for (int k = 0; k < 3; ++k)
-      DEL_REQUIRE(s.tris(t, k) >= 0 && s.tris(t, k) < n,
-                  s.source << ": triangle " << t + 1 << " names vertex " << s.tris(t, k) + 1
-                           << " but the file has " << n << " vertices");
+      DEL_REQUIRE(s.tris(t, k) >= 0 && s.tris(t, k) < n, s.source << ": triangle " << t + 1 << " names vertex "
+                                                                  << s.tris(t, k) + 1 << " but the file has " << n
+                                                                  << " vertices");
     DEL_REQUIRE(s.tags[t] > 0, s.source << ": triangle " << t + 1 << " has tag " << s.tags[t]
                                         << "; face tags must be positive (docs/wings.md: 1 wing ... 7 ceiling)");
   }
@@ -113,8 +113,8 @@ Surface read_medit(const std::string& path) {
     } else {
       // Another section: its count, then records of a size we know for the common ones.
       static const std::pair<const char*, int> sizes[] = {
-          {"edges", 3}, {"tetrahedra", 5}, {"quadrilaterals", 5}, {"hexahedra", 9}, {"corners", 1},
-          {"ridges", 1}, {"requiredvertices", 1}, {"requirededges", 1}, {"requiredtriangles", 1}};
+          {"edges", 3},  {"tetrahedra", 5},       {"quadrilaterals", 5}, {"hexahedra", 9},        {"corners", 1},
+          {"ridges", 1}, {"requiredvertices", 1}, {"requirededges", 1},  {"requiredtriangles", 1}};
       int per = -1;
       for (const auto& [name, k] : sizes)
         if (key == name) per = k;
@@ -165,8 +165,8 @@ Surface read_gmsh22(const std::string& path) {
           if (k == 0) tag = v;
         }
         static const int nodes_of_type[] = {0, 2, 3, 4, 4, 8, 6, 5, 3, 6, 9, 10, 27, 18, 14, 1};
-        DEL_REQUIRE(type >= 1 && type <= 15, path << " line " << tk.line() << ": element type " << type
-                                                  << " is not one this reader knows");
+        DEL_REQUIRE(type >= 1 && type <= 15,
+                    path << " line " << tk.line() << ": element type " << type << " is not one this reader knows");
         for (int k = 0; k < nodes_of_type[type]; ++k) {
           const long v = tk.integer("element node");
           if (type == 2) tri_ids.push_back(v);
@@ -191,7 +191,8 @@ Surface read_gmsh22(const std::string& path) {
   std::vector<Index> tri;
   for (long id : tri_ids) {
     auto it = std::lower_bound(order.begin(), order.end(), std::make_pair(id, Index(-1)));
-    DEL_REQUIRE(it != order.end() && it->first == id, path << ": a triangle names node " << id << ", which is not in $Nodes");
+    DEL_REQUIRE(it != order.end() && it->first == id,
+                path << ": a triangle names node " << id << ", which is not in $Nodes");
     tri.push_back(it->second);
   }
   s.nodes = Eigen::Map<const Points3>(xyz.data(), static_cast<Eigen::Index>(xyz.size() / 3), 3);

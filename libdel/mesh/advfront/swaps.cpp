@@ -76,7 +76,8 @@ bool remove_an_edge(CellSet& m, int t, EdgeMemo& memo) {
   for (const auto& e : kEdges) {
     if (!m.alive[t]) return false;
     const int a = m.cells[t][e[0]], b = m.cells[t][e[1]];
-    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
     if (memo.tried.emplace(key, 1) >= 0) continue;
     std::vector<int>& around = memo.around;
     m.sharing({a, b}, around);

@@ -86,7 +86,8 @@ Topology build_topology(const TetMesh& m, const std::vector<std::array<int, 3>>&
         const auto& lg = kOutFace[g];
         DEL_CHECK(rotation_of(top.faces[id], m.tets[u][lg[0]], m.tets[u][lg[2]], m.tets[u][lg[1]]),
                   "mesh contract: cells " << t << " and " << u << " overlap across face " << a << " " << b << " " << c);
-        DEL_CHECK(cell_face[4 * u + g] < 0, "mesh contract: cell " << u << " repeats face " << a << " " << b << " " << c);
+        DEL_CHECK(cell_face[4 * u + g] < 0,
+                  "mesh contract: cell " << u << " repeats face " << a << " " << b << " " << c);
         fc[1] = u;
         cell_face[4 * u + g] = id;
       }

@@ -11,9 +11,9 @@
 namespace del::advfront {
 
 struct Topology {
-  std::vector<std::array<int, 2>> edges;       ///< i < j, sorted
-  std::vector<std::array<int, 3>> faces;       ///< oriented outward of face_cells[.][0]
-  std::vector<std::array<int, 2>> face_cells;  ///< [cell the normal leaves, cell it enters or -1]
+  std::vector<std::array<int, 2>> edges;           ///< i < j, sorted
+  std::vector<std::array<int, 3>> faces;           ///< oriented outward of face_cells[.][0]
+  std::vector<std::array<int, 2>> face_cells;      ///< [cell the normal leaves, cell it enters or -1]
   std::vector<std::array<int, 3>> boundary_faces;  ///< input triangles (renumbered), outward
   std::vector<int> boundary_tags, boundary_face_index, boundary_cell;
   std::vector<std::int32_t> node_tags;  ///< bit (t-1) set when the node touches a face of tag t

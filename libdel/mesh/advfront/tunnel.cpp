@@ -45,7 +45,8 @@ double growth_for_target(const std::vector<Vec3>& x, const std::vector<double>& 
   const double fixed = static_cast<double>(x.size());
   auto grown = [&](double g) {  // estimated nodes beyond the wing's
     const SizeField size(x, hw, g, h_max);
-    double n = inverse_size_integral(size, box, -1, [&](const Vec3& p) { return !wing.inside(p); }) / volume_per_node(g);
+    double n =
+        inverse_size_integral(size, box, -1, [&](const Vec3& p) { return !wing.inside(p); }) / volume_per_node(g);
     for (int axis = 0; axis < 3; ++axis)
       for (int side = 0; side < 2; ++side) {
         Box3 wall = box;
@@ -121,8 +122,8 @@ void mark_domains(CDT& cdt) {
 }
 
 struct Wall {
-  int axis;   // normal axis
-  int side;   // 0 min, 1 max
+  int axis;  // normal axis
+  int side;  // 0 min, 1 max
   int tag;
 };
 
@@ -163,8 +164,8 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
   }
   for (int k : loop) {
     DEL_REQUIRE(k >= 0 && k < nw, wing.path() << ": root loop names node " << k);
-    DEL_REQUIRE(std::abs(x[k].y()) <= 1e-9 * cr, wing.path() << ": root-loop node " << k << " is at y = " << x[k].y()
-                                                             << ", not on the root wall y = 0");
+    DEL_REQUIRE(std::abs(x[k].y()) <= 1e-9 * cr,
+                wing.path() << ": root-loop node " << k << " is at y = " << x[k].y() << ", not on the root wall y = 0");
   }
 
   // Surface sizes of the wing (mean incident edge length) seed the size field of the walls.
@@ -173,7 +174,8 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
   for (int t = 0; t < ntw; ++t)
     for (int k = 0; k < 3; ++k) {
       const int a = tri[3 * t + k], b = tri[3 * t + (k + 1) % 3];
-      DEL_REQUIRE(a >= 0 && a < nw && b >= 0 && b < nw, wing.path() << ": surface triangle " << t << " names a missing node");
+      DEL_REQUIRE(a >= 0 && a < nw && b >= 0 && b < nw, wing.path()
+                                                            << ": surface triangle " << t << " names a missing node");
       const double l = (x[a] - x[b]).norm();
       hsum[a] += l;
       hsum[b] += l;
@@ -191,13 +193,16 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
     for (int t = 0; t < ntw; ++t) wt[t] = {tri[3 * t], tri[3 * t + 1], tri[3 * t + 2]};
     out.growth = growth_for_target(x, hw, wt, lo, hi, out.h_max, res.growth, *res.target_nodes, log);
     std::ostringstream os;
-    os << "resolution " << res.name << ": growth " << out.growth << " (chosen for about " << *res.target_nodes << " nodes)";
+    os << "resolution " << res.name << ": growth " << out.growth << " (chosen for about " << *res.target_nodes
+       << " nodes)";
     log.note(os.str());
   }
   const SizeField size(std::vector<Vec3>(x.begin(), x.end()), hw, out.growth, out.h_max);
 
   // Corners and the 12 box edges, discretised with equal steps of the integral of 1/h.
-  auto corner_point = [&](int c) { return Vec3((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2]); };
+  auto corner_point = [&](int c) {
+    return Vec3((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2]);
+  };
   std::map<int, int> corner_id;
   for (int c = 0; c < 8; ++c) {
     corner_id[c] = static_cast<int>(x.size());
@@ -276,15 +281,15 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
       for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
         if (!f->info().in_domain()) continue;
         const P2 &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-        const double l = std::sqrt(std::max({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c),
-                                             CGAL::squared_distance(c, a)}));
+        const double l = std::sqrt(
+            std::max({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c), CGAL::squared_distance(c, a)}));
         const P2 g = CGAL::centroid(a, b, c);
         const double h = h_at(g);
         // Bad: too long for the local size, or a poor shape (smallest angle under ~25 deg via
         // circumradius / shortest edge > 1.2) that is not forced by the boundary.
         const double R = std::sqrt(CGAL::squared_radius(a, b, c));
-        const double smin = std::sqrt(std::min({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c),
-                                                CGAL::squared_distance(c, a)}));
+        const double smin = std::sqrt(
+            std::min({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c), CGAL::squared_distance(c, a)}));
         if (l < 1.3 * h && !(R / smin > 1.2 && smin > 0.5 * h)) continue;
         P2 p = CGAL::circumcenter(a, b, c);
         auto lf = cdt.locate(p);
@@ -342,8 +347,9 @@ TunnelSurface tunnel_surface(const io::InputFile& wing, const TunnelOptions& opt
     for (int k = 0; k < 3; ++k) s.tris(static_cast<Eigen::Index>(t), k) = tris[t][k];
   s.tags = tags;
   std::ostringstream os;
-  os << "tunnel: box x " << lo[0] << ".." << hi[0] << " y 0.." << hi[1] << " z " << lo[2] << ".." << hi[2] << " m; wing "
-     << nw << " nodes, " << ntw << " triangles; walls " << x.size() - nw << " nodes, " << wall_tris << " triangles";
+  os << "tunnel: box x " << lo[0] << ".." << hi[0] << " y 0.." << hi[1] << " z " << lo[2] << ".." << hi[2]
+     << " m; wing " << nw << " nodes, " << ntw << " triangles; walls " << x.size() - nw << " nodes, " << wall_tris
+     << " triangles";
   log.note(os.str());
   return out;
 }

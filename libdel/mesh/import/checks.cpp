@@ -55,7 +55,8 @@ struct Namer {
   [[nodiscard]] std::string face(const std::array<int, 3>& f) const {
     const Vec3 g = (m.nodes[f[0]] + m.nodes[f[1]] + m.nodes[f[2]]) / 3.0;
     std::ostringstream os;
-    os << "face of nodes " << m.node_ids[f[0]] << " " << m.node_ids[f[1]] << " " << m.node_ids[f[2]] << " at " << xyz(g);
+    os << "face of nodes " << m.node_ids[f[0]] << " " << m.node_ids[f[1]] << " " << m.node_ids[f[2]] << " at "
+       << xyz(g);
     return os.str();
   }
 };
@@ -91,7 +92,8 @@ void check_nodes(const VolumeMesh& m, const Namer& nm, const CheckOptions& opt) 
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
           const Bin probe{{b.q[0] + dx, b.q[1] + dy, b.q[2] + dz}, -1};
-          for (auto it = std::lower_bound(bins.begin(), bins.end(), probe, less); it != bins.end() && it->q == probe.q; ++it) {
+          for (auto it = std::lower_bound(bins.begin(), bins.end(), probe, less); it != bins.end() && it->q == probe.q;
+               ++it) {
             if (it->node <= b.node) continue;
             const double d = (m.nodes[it->node] - m.nodes[b.node]).norm();
             DEL_REQUIRE(d > tol, m.source << ": duplicate nodes: " << nm.node(b.node) << " and " << nm.node(it->node)
@@ -143,15 +145,16 @@ void check_surface_closed(const VolumeMesh& m, const std::vector<int>& tags, con
       if (a > b) std::swap(a, b);
       uses.push_back({(static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b), static_cast<int>(t)});
     }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key || (x.key == y.key && x.tri < y.tri); });
+  std::sort(uses.begin(), uses.end(),
+            [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key || (x.key == y.key && x.tri < y.tri); });
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
     const int a = static_cast<int>(uses[i].key >> 32), b = static_cast<int>(uses[i].key & 0xffffffffu);
     const int t = uses[i].tri;
-    DEL_REQUIRE(j - i != 1, m.source << ": the boundary has a hole: the edge from " << nm.node(a) << " to " << nm.node(b)
-                                     << " borders only one boundary triangle (" << nm.face(m.tris[t]) << ", tag " << tags[t]
-                                     << ")");
+    DEL_REQUIRE(j - i != 1, m.source << ": the boundary has a hole: the edge from " << nm.node(a) << " to "
+                                     << nm.node(b) << " borders only one boundary triangle (" << nm.face(m.tris[t])
+                                     << ", tag " << tags[t] << ")");
     DEL_REQUIRE(j - i == 2, m.source << ": the boundary is not manifold: the edge from " << nm.node(a) << " to "
                                      << nm.node(b) << " borders " << j - i << " boundary triangles");
     i = j;
@@ -198,8 +201,9 @@ void check_surface_vertex_manifold(const VolumeMesh& m, const Namer& nm) {
       used_edge = next;
       ++steps;
     }
-    DEL_REQUIRE(steps == n, m.source << ": the boundary is pinched at " << nm.node(static_cast<int>(v)) << ": its " << n
-                                     << " boundary triangles form more than one fan (two surfaces touch at this point)");
+    DEL_REQUIRE(steps == n,
+                m.source << ": the boundary is pinched at " << nm.node(static_cast<int>(v)) << ": its " << n
+                         << " boundary triangles form more than one fan (two surfaces touch at this point)");
   }
 }
 
@@ -214,9 +218,12 @@ long match_boundary(VolumeMesh& m, const std::vector<int>& tags, const Namer& nm
   for (std::size_t c = 0; c < nt; ++c)
     for (int f = 0; f < 4; ++f) {
       const auto& t = m.tets[c];
-      uses[4 * c + f] = {key3(t[kOutFace[f][0]], t[kOutFace[f][1]], t[kOutFace[f][2]]), static_cast<std::uint32_t>(4 * c + f)};
+      uses[4 * c + f] = {key3(t[kOutFace[f][0]], t[kOutFace[f][1]], t[kOutFace[f][2]]),
+                         static_cast<std::uint32_t>(4 * c + f)};
     }
-  std::sort(uses.begin(), uses.end(), [](const FaceUse& a, const FaceUse& b) { return a.key < b.key || (a.key == b.key && a.cell_face < b.cell_face); });
+  std::sort(uses.begin(), uses.end(), [](const FaceUse& a, const FaceUse& b) {
+    return a.key < b.key || (a.key == b.key && a.cell_face < b.cell_face);
+  });
   const auto out_face = [&](std::uint32_t cf) {
     const auto& t = m.tets[cf / 4];
     const int* lf = kOutFace[cf % 4];
@@ -224,7 +231,8 @@ long match_boundary(VolumeMesh& m, const std::vector<int>& tags, const Namer& nm
   };
   // The tagged triangles by key.
   std::vector<std::pair<std::uint64_t, int>> tri_keys(m.tris.size());
-  for (std::size_t t = 0; t < m.tris.size(); ++t) tri_keys[t] = {key3(m.tris[t][0], m.tris[t][1], m.tris[t][2]), static_cast<int>(t)};
+  for (std::size_t t = 0; t < m.tris.size(); ++t)
+    tri_keys[t] = {key3(m.tris[t][0], m.tris[t][1], m.tris[t][2]), static_cast<int>(t)};
   std::sort(tri_keys.begin(), tri_keys.end());
   for (std::size_t i = 1; i < tri_keys.size(); ++i)
     DEL_REQUIRE(tri_keys[i].first != tri_keys[i - 1].first,
@@ -245,8 +253,9 @@ long match_boundary(VolumeMesh& m, const std::vector<int>& tags, const Namer& nm
       DEL_REQUIRE(!same_rotation(f, out_face(uses[i + 1].cell_face)),
                   m.source << ": " << nm.cell(c0) << " and " << nm.cell(static_cast<int>(uses[i + 1].cell_face / 4))
                            << " lie on the same side of their shared " << nm.face(f) << ": the cells overlap");
-      DEL_REQUIRE(!tagged, m.source << ": boundary triangle " << it->second + 1 << " (tag " << tags[it->second] << ") is the "
-                                    << nm.face(f) << " inside the mesh, between two cells (" << nm.cell(c0) << ")");
+      DEL_REQUIRE(!tagged, m.source << ": boundary triangle " << it->second + 1 << " (tag " << tags[it->second]
+                                    << ") is the " << nm.face(f) << " inside the mesh, between two cells ("
+                                    << nm.cell(c0) << ")");
     } else {
       DEL_REQUIRE(tagged, m.source << ": the boundary " << nm.face(f) << " of " << nm.cell(c0)
                                    << " has no tag: it is in no physical group / marker (an untagged boundary face, "
@@ -261,18 +270,21 @@ long match_boundary(VolumeMesh& m, const std::vector<int>& tags, const Namer& nm
     i = j;
   }
   for (std::size_t t = 0; t < m.tris.size(); ++t)
-    DEL_REQUIRE(matched[t], m.source << ": boundary triangle " << t + 1 << " (tag " << tags[t] << ", " << nm.face(m.tris[t])
-                                     << ") is not a face of any cell");
+    DEL_REQUIRE(matched[t], m.source << ": boundary triangle " << t + 1 << " (tag " << tags[t] << ", "
+                                     << nm.face(m.tris[t]) << ") is not a face of any cell");
   return flipped;
 }
 
 }  // namespace
 
 CheckReport check_and_orient(VolumeMesh& m, const std::vector<int>& tags, const CheckOptions& opt) {
-  DEL_REQUIRE(tags.size() == m.tris.size(), m.source << ": " << tags.size() << " tags for " << m.tris.size() << " triangles");
-  DEL_REQUIRE(!m.tris.empty(), m.source << ": no boundary triangles: a tagged boundary (physical groups / markers) is needed");
-  DEL_REQUIRE(m.nodes.size() < (1u << 21), m.source << ": " << m.nodes.size()
-                                                    << " nodes; mesh.h5 holds at most 2^21 - 1 (its face keys have 21 bits a node)");
+  DEL_REQUIRE(tags.size() == m.tris.size(),
+              m.source << ": " << tags.size() << " tags for " << m.tris.size() << " triangles");
+  DEL_REQUIRE(!m.tris.empty(),
+              m.source << ": no boundary triangles: a tagged boundary (physical groups / markers) is needed");
+  DEL_REQUIRE(m.nodes.size() < (1u << 21),
+              m.source << ": " << m.nodes.size()
+                       << " nodes; mesh.h5 holds at most 2^21 - 1 (its face keys have 21 bits a node)");
   const Namer nm{m};
   CheckReport rep;
   check_nodes(m, nm, opt);

@@ -29,10 +29,10 @@ struct CheckOptions {
 };
 
 struct CheckReport {
-  long reoriented_cells = 0;   ///< negative cells made positive by swapping two nodes
-  long flipped_triangles = 0;  ///< boundary triangles turned to face out of the domain
-  double volume = 0;           ///< sum of the cell volumes, m^3
-  double enclosed_volume = 0;  ///< volume enclosed by the boundary (divergence theorem), m^3
+  long reoriented_cells = 0;          ///< negative cells made positive by swapping two nodes
+  long flipped_triangles = 0;         ///< boundary triangles turned to face out of the domain
+  double volume = 0;                  ///< sum of the cell volumes, m^3
+  double enclosed_volume = 0;         ///< volume enclosed by the boundary (divergence theorem), m^3
   double min_edge = 0, max_edge = 0;  ///< m
 };
 

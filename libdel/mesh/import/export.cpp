@@ -18,7 +18,9 @@ namespace {
 /// (std::to_chars), so a round trip keeps every coordinate bit.
 class Out {
  public:
-  explicit Out(const std::string& path) : f_(path, std::ios::binary) { DEL_REQUIRE(f_, "cannot write '" << path << "'"); }
+  explicit Out(const std::string& path) : f_(path, std::ios::binary) {
+    DEL_REQUIRE(f_, "cannot write '" << path << "'");
+  }
   Out& operator<<(std::string_view s) {
     buf_.append(s);
     flush_if_full();
@@ -235,7 +237,8 @@ VolumeMesh read_mesh_h5(const std::string& path) {
     m.node_ids[static_cast<std::size_t>(i)] = static_cast<long long>(i);
   }
   m.tets.resize(static_cast<std::size_t>(t.rows()));
-  for (Eigen::Index c = 0; c < t.rows(); ++c) m.tets[static_cast<std::size_t>(c)] = {t(c, 0), t(c, 1), t(c, 2), t(c, 3)};
+  for (Eigen::Index c = 0; c < t.rows(); ++c)
+    m.tets[static_cast<std::size_t>(c)] = {t(c, 0), t(c, 1), t(c, 2), t(c, 3)};
   m.tris.resize(static_cast<std::size_t>(bf.rows()));
   for (Eigen::Index c = 0; c < bf.rows(); ++c) m.tris[static_cast<std::size_t>(c)] = {bf(c, 0), bf(c, 1), bf(c, 2)};
   m.tri_group.assign(file.boundary_tags.begin(), file.boundary_tags.end());
@@ -247,8 +250,10 @@ void write_gmsh(const VolumeMesh& m, const std::string& path, const std::string&
   DEL_REQUIRE(version == "2.2" || version == "4.1", "Gmsh format '" << version << "': 2.2 or 4.1 is written");
   DEL_REQUIRE(!m.nodes.empty() && !m.tets.empty(), "nothing to write to '" << path << "'");
   Out o(path);
-  if (version == "2.2") write_gmsh22(o, m, binary);
-  else write_gmsh41(o, m, binary);
+  if (version == "2.2")
+    write_gmsh22(o, m, binary);
+  else
+    write_gmsh41(o, m, binary);
   o.close();
 }
 
@@ -287,9 +292,12 @@ void write_volume_mesh(const VolumeMesh& m, const std::string& path, const std::
   const auto ends = [&](const std::string& e) {
     return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
   };
-  if (ends(".msh")) write_gmsh(m, tmp, version, binary);
-  else if (ends(".su2")) write_su2(m, tmp);
-  else DEL_FAIL(bad_input, "'" << path << "': unknown extension; .msh (Gmsh) and .su2 (SU2) are written");
+  if (ends(".msh"))
+    write_gmsh(m, tmp, version, binary);
+  else if (ends(".su2"))
+    write_su2(m, tmp);
+  else
+    DEL_FAIL(bad_input, "'" << path << "': unknown extension; .msh (Gmsh) and .su2 (SU2) are written");
   std::filesystem::rename(tmp, path);
 }
 

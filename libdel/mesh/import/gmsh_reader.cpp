@@ -26,18 +26,33 @@ int nodes_of_type(long type) {
 
 std::string type_name(long type) {
   switch (type) {
-    case 3: return "quadrangles";
-    case 5: return "hexahedra";
-    case 6: return "prisms";
-    case 7: return "pyramids";
-    case 9: return "second-order triangles";
-    case 10: return "second-order quadrangles";
-    case 11: return "second-order tetrahedra";
-    case 12: case 17: return "second-order hexahedra";
-    case 13: case 18: return "second-order prisms";
-    case 14: case 19: return "second-order pyramids";
-    case 16: return "second-order quadrangles";
-    default: return "elements of Gmsh type " + std::to_string(type);
+    case 3:
+      return "quadrangles";
+    case 5:
+      return "hexahedra";
+    case 6:
+      return "prisms";
+    case 7:
+      return "pyramids";
+    case 9:
+      return "second-order triangles";
+    case 10:
+      return "second-order quadrangles";
+    case 11:
+      return "second-order tetrahedra";
+    case 12:
+    case 17:
+      return "second-order hexahedra";
+    case 13:
+    case 18:
+      return "second-order prisms";
+    case 14:
+    case 19:
+      return "second-order pyramids";
+    case 16:
+      return "second-order quadrangles";
+    default:
+      return "elements of Gmsh type " + std::to_string(type);
   }
 }
 
@@ -49,8 +64,8 @@ struct Collected {
   std::vector<Vec3> nodes;
   std::vector<long long> tet_nodes, tri_nodes;  // file node ids, 4 resp. 3 per element
   std::vector<int> tri_group;
-  std::map<long, long> refused;                 // element type -> count
-  std::map<int, std::string> names;             // dim-2 physical group -> name
+  std::map<long, long> refused;      // element type -> count
+  std::map<int, std::string> names;  // dim-2 physical group -> name
 };
 
 void add_element(Collected& c, long type, const long long* nodes, int group) {
@@ -67,8 +82,9 @@ void add_element(Collected& c, long type, const long long* nodes, int group) {
 void expect(Scanner& sc, std::string_view marker, bool binary = false) {
   const auto t = sc.token();
   DEL_REQUIRE(!t.empty(), sc.path() << ": file ends where " << marker << " was expected (truncated?)");
-  DEL_REQUIRE(t == marker, sc.where(binary) << ": found '" << t.substr(0, 40) << "' where " << marker
-                                            << " was expected (a count in the section is wrong, or the file is damaged)");
+  DEL_REQUIRE(t == marker, sc.where(binary)
+                               << ": found '" << t.substr(0, 40) << "' where " << marker
+                               << " was expected (a count in the section is wrong, or the file is damaged)");
 }
 
 void read_physical_names(Scanner& sc, Collected& c) {
@@ -120,8 +136,8 @@ void read_elements22(Scanner& sc, Collected& c, bool binary) {
       const long ntags = sc.binary<std::int32_t>("an element block header");
       const int nn = nodes_of_type(type);
       DEL_REQUIRE(nn > 0 && count > 0 && ntags >= 0 && done + count <= n,
-                  sc.where(true) << ": element block of " << count << " elements of type " << type
-                                 << " with " << ntags << " tags is not a valid Gmsh 2.2 binary block");
+                  sc.where(true) << ": element block of " << count << " elements of type " << type << " with " << ntags
+                                 << " tags is not a valid Gmsh 2.2 binary block");
       for (long e = 0; e < count; ++e) {
         sc.binary<std::int32_t>("an element id");
         int group = 0;
@@ -159,7 +175,9 @@ void read_elements22(Scanner& sc, Collected& c, bool binary) {
 struct Reader41 {
   Scanner& sc;
   bool binary;
-  long long size(const char* what) { return binary ? static_cast<long long>(sc.binary<std::uint64_t>(what)) : sc.integer(what); }
+  long long size(const char* what) {
+    return binary ? static_cast<long long>(sc.binary<std::uint64_t>(what)) : sc.integer(what);
+  }
   long long i32(const char* what) { return binary ? sc.binary<std::int32_t>(what) : sc.integer(what); }
   double f64(const char* what) { return binary ? sc.binary<double>(what) : sc.number(what); }
 };
@@ -192,7 +210,8 @@ void read_nodes41(Reader41& r, Collected& c) {
   const long long blocks = r.size("node block count"), n = r.size("node count");
   r.size("smallest node tag");
   r.size("largest node tag");
-  DEL_REQUIRE(n > 0 && n < (1LL << 31) && blocks > 0, r.sc.where(r.binary) << ": " << n << " nodes in " << blocks << " blocks");
+  DEL_REQUIRE(n > 0 && n < (1LL << 31) && blocks > 0, r.sc.where(r.binary)
+                                                          << ": " << n << " nodes in " << blocks << " blocks");
   c.node_ids.reserve(static_cast<std::size_t>(n));
   c.nodes.reserve(static_cast<std::size_t>(n));
   for (long long b = 0; b < blocks; ++b) {
@@ -201,7 +220,8 @@ void read_nodes41(Reader41& r, Collected& c) {
     const long long parametric = r.i32("a node block's parametric flag");
     const long long m = r.size("a node block's node count");
     DEL_REQUIRE(m >= 0 && static_cast<long long>(c.nodes.size()) + m <= n,
-                r.sc.where(r.binary) << ": node block " << b + 1 << " holds " << m << " nodes, more than the " << n << " announced");
+                r.sc.where(r.binary) << ": node block " << b + 1 << " holds " << m << " nodes, more than the " << n
+                                     << " announced");
     for (long long i = 0; i < m; ++i) c.node_ids.push_back(r.size("a node tag"));
     for (long long i = 0; i < m; ++i) {
       Vec3 x;
@@ -227,8 +247,9 @@ void read_elements41(Reader41& r, Collected& c, const std::map<int, int>& surfac
     const long type = static_cast<long>(r.i32("an element block's element type"));
     const long long m = r.size("an element block's element count");
     const int nn = nodes_of_type(type);
-    DEL_REQUIRE(nn > 0, r.sc.where(r.binary) << ": element block " << b + 1 << " has element type " << type
-                                             << ", which this reader does not know; only tetrahedra (type 4) are imported");
+    DEL_REQUIRE(nn > 0, r.sc.where(r.binary)
+                            << ": element block " << b + 1 << " has element type " << type
+                            << ", which this reader does not know; only tetrahedra (type 4) are imported");
     DEL_REQUIRE(m >= 0 && done + m <= n, r.sc.where(r.binary) << ": element block " << b + 1 << " holds " << m
                                                               << " elements, more than the " << n << " announced");
     int group = entity;
@@ -256,7 +277,8 @@ VolumeMesh read_gmsh(const std::string& path) {
   const long long file_type = sc.integer("the file type");
   const long long data_size = sc.integer("the data size");
   const bool binary = file_type == 1;
-  DEL_REQUIRE(file_type == 0 || file_type == 1, path << ": file type " << file_type << " (0 ASCII or 1 binary expected)");
+  DEL_REQUIRE(file_type == 0 || file_type == 1,
+              path << ": file type " << file_type << " (0 ASCII or 1 binary expected)");
   DEL_REQUIRE(version == "2.2" || version == "4.1",
               path << ": Gmsh format " << version << "; versions 2.2 and 4.1 are read (gmsh -format msh41 or msh22)");
   DEL_REQUIRE(data_size == 8, path << ": data size " << data_size << "; only 8 (64-bit size_t and double) is read");

@@ -46,7 +46,8 @@ WingSurfaceRef read_wing_surface(const io::InputFile& wing) {
   return w;
 }
 
-ImportResult import_mesh(const std::string& path, const ImportOptions& opt, const WingSurfaceRef* wing, const Log& log) {
+ImportResult import_mesh(const std::string& path, const ImportOptions& opt, const WingSurfaceRef* wing,
+                         const Log& log) {
   ImportResult r;
   double t0 = cpu_seconds();
   VolumeMesh m = read_volume_mesh(path);

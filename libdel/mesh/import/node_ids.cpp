@@ -16,7 +16,8 @@ NodeIdMap::NodeIdMap(const std::vector<long long>& ids, const std::string& sourc
     dense_.assign(static_cast<std::size_t>(span), -1);
     for (std::size_t i = 0; i < ids.size(); ++i) {
       int& r = dense_[static_cast<std::size_t>(ids[i] - min_)];
-      DEL_REQUIRE(r < 0, source << ": node id " << ids[i] << " appears twice (rows " << r + 1 << " and " << i + 1 << ")");
+      DEL_REQUIRE(r < 0,
+                  source << ": node id " << ids[i] << " appears twice (rows " << r + 1 << " and " << i + 1 << ")");
       r = static_cast<int>(i);
     }
   } else {
@@ -24,7 +25,8 @@ NodeIdMap::NodeIdMap(const std::vector<long long>& ids, const std::string& sourc
     for (std::size_t i = 0; i < ids.size(); ++i) sorted_.emplace_back(ids[i], static_cast<int>(i));
     std::sort(sorted_.begin(), sorted_.end());
     for (std::size_t i = 1; i < sorted_.size(); ++i)
-      DEL_REQUIRE(sorted_[i].first != sorted_[i - 1].first, source << ": node id " << sorted_[i].first << " appears twice");
+      DEL_REQUIRE(sorted_[i].first != sorted_[i - 1].first,
+                  source << ": node id " << sorted_[i].first << " appears twice");
   }
 }
 

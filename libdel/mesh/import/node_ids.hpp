@@ -15,7 +15,7 @@ class NodeIdMap {
  private:
   std::string source_;
   long long min_ = 0;
-  std::vector<int> dense_;                          ///< id - min_ -> row (-1 none), when ids are compact
+  std::vector<int> dense_;                         ///< id - min_ -> row (-1 none), when ids are compact
   std::vector<std::pair<long long, int>> sorted_;  ///< otherwise (id, row) sorted
 };
 

@@ -20,13 +20,16 @@ Scanner::Scanner(const std::string& path) : path_(path) {
 }
 
 long Scanner::line() const {
-  return 1 + static_cast<long>(std::count(data_.begin(), data_.begin() + static_cast<long>(std::min(pos_, data_.size())), '\n'));
+  return 1 + static_cast<long>(
+                 std::count(data_.begin(), data_.begin() + static_cast<long>(std::min(pos_, data_.size())), '\n'));
 }
 
 std::string Scanner::where(bool binary) const {
   std::ostringstream os;
-  if (binary) os << path_ << " byte " << pos_;
-  else os << path_ << " line " << line();
+  if (binary)
+    os << path_ << " byte " << pos_;
+  else
+    os << path_ << " line " << line();
   return os.str();
 }
 
@@ -74,7 +77,8 @@ double Scanner::number(const char* what, char comment) {
   const auto t = need(what, comment);
   double v = 0;
   const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  DEL_REQUIRE(ec == std::errc() && p == t.data() + t.size(), where() << ": '" << t << "' is not a number (" << what << ")");
+  DEL_REQUIRE(ec == std::errc() && p == t.data() + t.size(), where()
+                                                                 << ": '" << t << "' is not a number (" << what << ")");
   return v;
 }
 

@@ -16,7 +16,10 @@ class Scanner {
   explicit Scanner(const std::string& path);
 
   [[nodiscard]] const std::string& path() const { return path_; }
-  [[nodiscard]] bool at_end() { skip_space(); return pos_ >= data_.size(); }
+  [[nodiscard]] bool at_end() {
+    skip_space();
+    return pos_ >= data_.size();
+  }
   [[nodiscard]] std::size_t offset() const { return pos_; }
   [[nodiscard]] const std::string& bytes() const { return data_; }
   /// 1-based line of the current position (counted on demand; used only in messages).

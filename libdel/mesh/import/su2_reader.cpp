@@ -80,24 +80,37 @@ long long count_of(const Lines& ln, std::string_view v, std::string_view key) {
 
 std::string vtk_name(long type) {
   switch (type) {
-    case 9: return "quadrilaterals";
-    case 12: return "hexahedra";
-    case 13: return "prisms";
-    case 14: return "pyramids";
-    default: return "elements of VTK type " + std::to_string(type);
+    case 9:
+      return "quadrilaterals";
+    case 12:
+      return "hexahedra";
+    case 13:
+      return "prisms";
+    case 14:
+      return "pyramids";
+    default:
+      return "elements of VTK type " + std::to_string(type);
   }
 }
 
 int vtk_nodes(long type) {
   switch (type) {
-    case 3: return 2;
-    case 5: return 3;
-    case 9: return 4;
-    case 10: return 4;
-    case 12: return 8;
-    case 13: return 6;
-    case 14: return 5;
-    default: return -1;
+    case 3:
+      return 2;
+    case 5:
+      return 3;
+    case 9:
+      return 4;
+    case 10:
+      return 4;
+    case 12:
+      return 8;
+    case 13:
+      return 6;
+    case 14:
+      return 5;
+    default:
+      return -1;
   }
 }
 
@@ -117,7 +130,8 @@ VolumeMesh read_su2(const std::string& path) {
     const auto [key, value] = keyword(l);
     DEL_REQUIRE(!key.empty(), ln.where() << ": '" << l.substr(0, 60) << "' where a KEYWORD= line was expected");
     if (key == "NDIME") {
-      DEL_REQUIRE(count_of(ln, value, key) == 3, ln.where() << ": NDIME= " << value << "; a 3-D mesh (NDIME= 3) is needed");
+      DEL_REQUIRE(count_of(ln, value, key) == 3, ln.where()
+                                                     << ": NDIME= " << value << "; a 3-D mesh (NDIME= 3) is needed");
       have_dim = true;
     } else if (key == "NELEM") {
       const long long n = count_of(ln, value, key);
@@ -127,12 +141,13 @@ VolumeMesh read_su2(const std::string& path) {
         const auto r = ln.need("an element line (NELEM)");
         const int k = parse_row(r, row, 10);
         const int nn = k > 0 ? vtk_nodes(static_cast<long>(row[0])) : -1;
-        DEL_REQUIRE(nn > 0 && (k == nn + 1 || k == nn + 2),
-                    ln.where() << ": element " << e << " '" << r.substr(0, 60) << "' is not 'VTK-type nodes... [index]'");
+        DEL_REQUIRE(nn > 0 && (k == nn + 1 || k == nn + 2), ln.where() << ": element " << e << " '" << r.substr(0, 60)
+                                                                       << "' is not 'VTK-type nodes... [index]'");
         if (row[0] == 10) {
           std::array<int, 4> t{};
           for (int j = 0; j < 4; ++j) {
-            DEL_REQUIRE(row[1 + j] >= 0 && row[1 + j] < (1LL << 31), ln.where() << ": element " << e << " names node " << row[1 + j]);
+            DEL_REQUIRE(row[1 + j] >= 0 && row[1 + j] < (1LL << 31),
+                        ln.where() << ": element " << e << " names node " << row[1 + j]);
             t[j] = static_cast<int>(row[1 + j]);
           }
           m.tets.push_back(t);
@@ -150,7 +165,8 @@ VolumeMesh read_su2(const std::string& path) {
       for (long long i = 0; i < c[0]; ++i) {
         const auto r = ln.need("a point line (NPOIN)");
         const int k = parse_row(r, row, 5);
-        DEL_REQUIRE(k == 3 || k == 4, ln.where() << ": point " << i << " '" << r.substr(0, 60) << "' is not 'x y z [index]'");
+        DEL_REQUIRE(k == 3 || k == 4, ln.where()
+                                          << ": point " << i << " '" << r.substr(0, 60) << "' is not 'x y z [index]'");
         m.nodes[i] = Vec3(row[0], row[1], row[2]);
         m.node_ids[i] = i;
       }
@@ -170,8 +186,8 @@ VolumeMesh read_su2(const std::string& path) {
         const auto r = ln.need("a marker element line");
         const int k = parse_row(r, row, 6);
         const int nn = k > 0 ? vtk_nodes(static_cast<long>(row[0])) : -1;
-        DEL_REQUIRE(nn > 0 && k == nn + 1,
-                    ln.where() << ": marker " << name << " element " << e << " '" << r.substr(0, 60) << "' is not 'VTK-type nodes...'");
+        DEL_REQUIRE(nn > 0 && k == nn + 1, ln.where() << ": marker " << name << " element " << e << " '"
+                                                      << r.substr(0, 60) << "' is not 'VTK-type nodes...'");
         if (row[0] == 5) {
           m.tris.push_back({static_cast<int>(row[1]), static_cast<int>(row[2]), static_cast<int>(row[3])});
           m.tri_group.push_back(group);
@@ -180,11 +196,13 @@ VolumeMesh read_su2(const std::string& path) {
         }
       }
     } else {
-      DEL_FAIL(bad_input, ln.where() << ": unknown SU2 keyword '" << key << "' (NDIME, NELEM, NPOIN, NMARK, MARKER_TAG, MARKER_ELEMS are read)");
+      DEL_FAIL(bad_input, ln.where() << ": unknown SU2 keyword '" << key
+                                     << "' (NDIME, NELEM, NPOIN, NMARK, MARKER_TAG, MARKER_ELEMS are read)");
     }
   }
   DEL_REQUIRE(have_dim && have_elem && have_points, path << ": NDIME=, NELEM= and NPOIN= are all needed (truncated?)");
-  DEL_REQUIRE(n_markers == markers_read, path << ": NMARK= " << n_markers << " but " << markers_read << " markers follow (truncated?)");
+  DEL_REQUIRE(n_markers == markers_read,
+              path << ": NMARK= " << n_markers << " but " << markers_read << " markers follow (truncated?)");
   if (!refused.empty()) {
     std::ostringstream os;
     bool first = true;
@@ -198,9 +216,11 @@ VolumeMesh read_su2(const std::string& path) {
   DEL_REQUIRE(!m.tets.empty(), path << ": no tetrahedra");
   const long long nn = static_cast<long long>(m.nodes.size());
   for (std::size_t e = 0; e < m.tets.size(); ++e)
-    for (int k : m.tets[e]) DEL_REQUIRE(k < nn, path << ": element " << e << " names point " << k << " but NPOIN= " << nn);
+    for (int k : m.tets[e])
+      DEL_REQUIRE(k < nn, path << ": element " << e << " names point " << k << " but NPOIN= " << nn);
   for (std::size_t e = 0; e < m.tris.size(); ++e)
-    for (int k : m.tris[e]) DEL_REQUIRE(k >= 0 && k < nn, path << ": marker triangle " << e << " names point " << k << " but NPOIN= " << nn);
+    for (int k : m.tris[e])
+      DEL_REQUIRE(k >= 0 && k < nn, path << ": marker triangle " << e << " names point " << k << " but NPOIN= " << nn);
   return m;
 }
 
@@ -210,7 +230,8 @@ VolumeMesh read_volume_mesh(const std::string& path) {
   };
   if (ends(".msh")) return read_gmsh(path);
   if (ends(".su2")) return read_su2(path);
-  DEL_FAIL(bad_input, "mesh file '" << path << "': unknown extension; Gmsh .msh (2.2 or 4.1) and SU2 .su2 are imported");
+  DEL_FAIL(bad_input,
+           "mesh file '" << path << "': unknown extension; Gmsh .msh (2.2 or 4.1) and SU2 .su2 are imported");
 }
 
 }  // namespace del::meshimport

@@ -16,9 +16,9 @@ namespace {
 // (y = 0), 5 far wall (y max), 6 floor (z min), 7 ceiling (z max). "root" and "symmetry" are
 // accepted for the root wall, the plane of symmetry of a half-wing case.
 const std::vector<std::pair<std::string, int>>& known_names() {
-  static const std::vector<std::pair<std::string, int>> names = {
-      {"wing", 1},     {"inflow", 2},   {"outflow", 3}, {"root_wall", 4}, {"root", 4},
-      {"symmetry", 4}, {"far_wall", 5}, {"floor", 6},   {"ceiling", 7}};
+  static const std::vector<std::pair<std::string, int>> names = {{"wing", 1},      {"inflow", 2}, {"outflow", 3},
+                                                                 {"root_wall", 4}, {"root", 4},   {"symmetry", 4},
+                                                                 {"far_wall", 5},  {"floor", 6},  {"ceiling", 7}};
   return names;
 }
 
@@ -48,7 +48,8 @@ std::vector<TagRule> parse_tag_rules(const std::vector<std::string>& items) {
     DEL_REQUIRE(eq != std::string::npos && eq > 0 && as_int(item.substr(eq + 1), r.tag),
                 "--tag '" << item << "': expected NAME=TAG with TAG an integer, e.g. --tag farfield=2");
     r.group = item.substr(0, eq);
-    DEL_REQUIRE(r.tag >= 1 && r.tag <= 31, "--tag '" << item << "': face tags are 1..31 (docs/wings.md: 1 wing ... 7 ceiling)");
+    DEL_REQUIRE(r.tag >= 1 && r.tag <= 31,
+                "--tag '" << item << "': face tags are 1..31 (docs/wings.md: 1 wing ... 7 ceiling)");
     rules.push_back(r);
   }
   return rules;
@@ -93,14 +94,15 @@ TagMapping map_tags(const VolumeMesh& m, const std::vector<TagRule>& rules) {
     if (tag == 0) {
       std::vector<std::string> candidates;
       for (const auto& kn : known_names()) candidates.push_back(kn.first);
-      DEL_FAIL(bad_input, m.source << ": " << label << " (" << n << " boundary triangles) has no face tag"
-                                   << did_you_mean(lower(name), candidates)
-                                   << "; name it wing, inflow, outflow, root_wall, far_wall, floor or ceiling, or give --tag "
-                                   << name << "=TAG");
+      DEL_FAIL(bad_input,
+               m.source << ": " << label << " (" << n << " boundary triangles) has no face tag"
+                        << did_you_mean(lower(name), candidates)
+                        << "; name it wing, inflow, outflow, root_wall, far_wall, floor or ceiling, or give --tag "
+                        << name << "=TAG");
     }
     DEL_REQUIRE(tag >= 1 && tag <= 31, m.source << ": " << label << " gives face tag " << tag
-                                                << "; face tags are 1..31 (give --tag " << (name.empty() ? std::to_string(g) : name)
-                                                << "=TAG)");
+                                                << "; face tags are 1..31 (give --tag "
+                                                << (name.empty() ? std::to_string(g) : name) << "=TAG)");
     tag_of[g] = tag;
     std::ostringstream os;
     os << label << " (" << n << " triangles) -> tag " << tag << " (" << tag_name(tag) << ", " << how << ")";

@@ -15,15 +15,15 @@ namespace del::meshimport {
 using advfront::Vec3;
 
 struct VolumeMesh {
-  std::vector<Vec3> nodes;                ///< m, 0-based in file order
-  std::vector<long long> node_ids;        ///< the file's id of each node (messages), 1-based for Gmsh
-  std::vector<std::array<int, 4>> tets;   ///< as in the file (orientation not yet checked)
-  std::vector<std::array<int, 3>> tris;   ///< boundary triangles as in the file
-  std::vector<int> tri_group;             ///< group number of each triangle
-  std::map<int, std::string> group_names; ///< group number -> name ("" when the file names none)
-  std::string source;                     ///< path read
-  std::string format;                     ///< e.g. "gmsh 4.1 binary", "su2"
-  std::string sha256;                     ///< checksum of the file read (lineage)
+  std::vector<Vec3> nodes;                 ///< m, 0-based in file order
+  std::vector<long long> node_ids;         ///< the file's id of each node (messages), 1-based for Gmsh
+  std::vector<std::array<int, 4>> tets;    ///< as in the file (orientation not yet checked)
+  std::vector<std::array<int, 3>> tris;    ///< boundary triangles as in the file
+  std::vector<int> tri_group;              ///< group number of each triangle
+  std::map<int, std::string> group_names;  ///< group number -> name ("" when the file names none)
+  std::string source;                      ///< path read
+  std::string format;                      ///< e.g. "gmsh 4.1 binary", "su2"
+  std::string sha256;                      ///< checksum of the file read (lineage)
 };
 
 /// Gmsh .msh 2.2 or 4.1, ASCII or binary. Tetrahedra (type 4) and triangles (type 2) are

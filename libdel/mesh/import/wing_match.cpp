@@ -68,7 +68,8 @@ class PointGrid {
 
  private:
   [[nodiscard]] std::array<long, 3> cell(const Vec3& p) const {
-    return {static_cast<long>(std::floor((p.x() - lo_.x()) / h_)), static_cast<long>(std::floor((p.y() - lo_.y()) / h_)),
+    return {static_cast<long>(std::floor((p.x() - lo_.x()) / h_)),
+            static_cast<long>(std::floor((p.y() - lo_.y()) / h_)),
             static_cast<long>(std::floor((p.z() - lo_.z()) / h_))};
   }
   static std::int64_t key(const std::array<long, 3>& c) {
@@ -142,19 +143,21 @@ WingMatch match_wing(const VolumeMesh& m, const std::vector<int>& tags, const Wi
     }
   }
   std::ostringstream head;
-  head << m.source << ": the wing-tagged boundary nodes (" << wing_nodes.size() << ") are not the wing-surface nodes of "
-       << w.source << " (" << w.nodes.size() << ")";
-  DEL_REQUIRE(worst <= tol, head.str() << ": worst distance " << worst << " m (tolerance " << tol << " m) at wing-surface node "
-                                       << worst_w << " " << xyz(w.nodes[worst_w]) << ", nearest mesh wing node "
-                                       << m.node_ids[res.mesh_node[worst_w]] << " " << xyz(m.nodes[res.mesh_node[worst_w]]));
+  head << m.source << ": the wing-tagged boundary nodes (" << wing_nodes.size()
+       << ") are not the wing-surface nodes of " << w.source << " (" << w.nodes.size() << ")";
+  DEL_REQUIRE(worst <= tol, head.str() << ": worst distance " << worst << " m (tolerance " << tol
+                                       << " m) at wing-surface node " << worst_w << " " << xyz(w.nodes[worst_w])
+                                       << ", nearest mesh wing node " << m.node_ids[res.mesh_node[worst_w]] << " "
+                                       << xyz(m.nodes[res.mesh_node[worst_w]]));
   DEL_REQUIRE(worst_back <= tol, head.str() << ": worst distance " << worst_back << " m (tolerance " << tol
-                                            << " m) at mesh wing node " << m.node_ids[worst_m] << " " << xyz(m.nodes[worst_m])
-                                            << ", which is no node of the wing surface");
+                                            << " m) at mesh wing node " << m.node_ids[worst_m] << " "
+                                            << xyz(m.nodes[worst_m]) << ", which is no node of the wing surface");
   std::vector<int> owner(m.nodes.size(), -1);
   for (std::size_t i = 0; i < w.nodes.size(); ++i) {
     const int q = res.mesh_node[i];
-    DEL_REQUIRE(owner[q] < 0, head.str() << ": wing-surface nodes " << owner[q] << " and " << i << " both match mesh node "
-                                         << m.node_ids[q] << " " << xyz(m.nodes[q]) << " (tolerance " << tol << " m too large?)");
+    DEL_REQUIRE(owner[q] < 0, head.str() << ": wing-surface nodes " << owner[q] << " and " << i
+                                         << " both match mesh node " << m.node_ids[q] << " " << xyz(m.nodes[q])
+                                         << " (tolerance " << tol << " m too large?)");
     owner[q] = static_cast<int>(i);
   }
   DEL_REQUIRE(wing_nodes.size() == w.nodes.size(), head.str());

@@ -17,10 +17,10 @@ struct WingSurfaceRef {
 };
 
 struct WingMatch {
-  std::vector<int> mesh_node;  ///< row of the mesh node matching wing-surface node i
-  double worst_distance = 0;   ///< largest |mesh node - wing node| over the matches, m
-  bool same_triangles = false; ///< the wing-tagged triangles are wing.h5's triangles
-  double tolerance = 0;        ///< m, as used
+  std::vector<int> mesh_node;   ///< row of the mesh node matching wing-surface node i
+  double worst_distance = 0;    ///< largest |mesh node - wing node| over the matches, m
+  bool same_triangles = false;  ///< the wing-tagged triangles are wing.h5's triangles
+  double tolerance = 0;         ///< m, as used
 };
 
 /// Default matching tolerance: 1e-9 of the wing's bounding-box diagonal. Gmsh writes

@@ -26,7 +26,9 @@ class Fnv1a {
     }
   }
   template <class T>
-  void add(const T& v) { add(&v, sizeof(T)); }
+  void add(const T& v) {
+    add(&v, sizeof(T));
+  }
   [[nodiscard]] std::string hex() const {
     std::ostringstream os;
     os << std::hex << std::setw(16) << std::setfill('0') << h_;
@@ -55,7 +57,8 @@ std::string checksum(const CoupledState& s, const CheckpointExtras& e) {
   h.add(m.t_prev);
   h.add(m.t_start);
   h.add(m.t_last);
-  for (const Points3* p : {&m.x_prev, &m.x_start, &m.u_last}) h.add(p->data(), sizeof(double) * static_cast<std::size_t>(p->size()));
+  for (const Points3* p : {&m.x_prev, &m.x_start, &m.u_last})
+    h.add(p->data(), sizeof(double) * static_cast<std::size_t>(p->size()));
   return h.hex();
 }
 
@@ -162,7 +165,8 @@ Checkpoint read_checkpoint(const std::string& path) {
     s.motion.u_last = read_rows3(g, "u_last", n);
   }
   const std::string stored = r.attr_string("checksum"), actual = checksum(s, c.extras);
-  DEL_REQUIRE(stored == actual, path << ": checksum " << actual << " does not match the stored " << stored << " (damaged file)");
+  DEL_REQUIRE(stored == actual,
+              path << ": checksum " << actual << " does not match the stored " << stored << " (damaged file)");
   return c;
 }
 
@@ -172,7 +176,8 @@ std::vector<std::string> list_checkpoints(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) return out;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.size() == 18 && name.rfind("ckpt-", 0) == 0 && e.path().extension() == ".h5") out.push_back(e.path().string());
+    if (name.size() == 18 && name.rfind("ckpt-", 0) == 0 && e.path().extension() == ".h5")
+      out.push_back(e.path().string());
   }
   std::sort(out.begin(), out.end(), std::greater<>());  // zero-padded step: name order is step order
   return out;

@@ -29,8 +29,8 @@ struct Checkpoint {
 
 /// Writes <dir>/ckpt-<step>.h5 atomically and removes all but the newest `keep`; returns the path.
 std::string write_checkpoint(const std::string& dir, const CoupledState& s, const CheckpointExtras& extras,
-                             const io::Provenance& prov, const std::vector<std::pair<std::string, const io::InputFile*>>& inputs,
-                             int keep);
+                             const io::Provenance& prov,
+                             const std::vector<std::pair<std::string, const io::InputFile*>>& inputs, int keep);
 
 /// Reads and verifies one checkpoint (Exit::bad_input when unreadable, of the wrong schema or
 /// with a checksum that does not match).

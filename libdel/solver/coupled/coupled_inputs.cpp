@@ -11,31 +11,37 @@ namespace {
 
 void check_options(const CoupledRunOptions& o, const solver::StructureRunOptions& so) {
   auto finite = [](double v) { return std::isfinite(v); };
-  DEL_REQUIRE(!o.duration || (finite(*o.duration) && *o.duration > 0), "--duration " << o.duration.value_or(0) << " must be > 0 s");
+  DEL_REQUIRE(!o.duration || (finite(*o.duration) && *o.duration > 0),
+              "--duration " << o.duration.value_or(0) << " must be > 0 s");
   DEL_REQUIRE(finite(o.cycles) && o.cycles > 0 && o.cycles <= 1e6, "--cycles " << o.cycles << " must be in (0, 1e6]");
   DEL_REQUIRE(o.max_steps >= 0, "--max-steps " << o.max_steps << " must be >= 0");
   DEL_REQUIRE(o.checkpoint_every >= 0, "--checkpoint-every " << o.checkpoint_every << " must be >= 0 steps");
   DEL_REQUIRE(finite(o.checkpoint_minutes) && o.checkpoint_minutes >= 0,
               "--checkpoint-minutes " << o.checkpoint_minutes << " must be >= 0");
-  DEL_REQUIRE(o.keep_checkpoints >= 1 && o.keep_checkpoints <= 1000, "--keep-checkpoints " << o.keep_checkpoints << " must be in 1..1000");
-  DEL_REQUIRE(finite(o.status_seconds) && o.status_seconds > 0, "--status-seconds " << o.status_seconds << " must be > 0");
+  DEL_REQUIRE(o.keep_checkpoints >= 1 && o.keep_checkpoints <= 1000,
+              "--keep-checkpoints " << o.keep_checkpoints << " must be in 1..1000");
+  DEL_REQUIRE(finite(o.status_seconds) && o.status_seconds > 0,
+              "--status-seconds " << o.status_seconds << " must be > 0");
   DEL_REQUIRE(finite(o.snapshots_per_cycle) && o.snapshots_per_cycle >= 0 && o.snapshots_per_cycle <= 1000,
               "--snapshots-per-cycle " << o.snapshots_per_cycle << " must be in [0, 1000]");
   DEL_REQUIRE(o.state_every >= 1, "--state-every " << o.state_every << " must be >= 1");
   DEL_REQUIRE(finite(o.max_wall) && o.max_wall >= 0, "--max-wall " << o.max_wall << " must be >= 0 s");
-  DEL_REQUIRE(o.spring_sweeps >= 1 && o.spring_sweeps <= 1000, "--spring-sweeps " << o.spring_sweeps << " must be in 1..1000");
+  DEL_REQUIRE(o.spring_sweeps >= 1 && o.spring_sweeps <= 1000,
+              "--spring-sweeps " << o.spring_sweeps << " must be in 1..1000");
   DEL_REQUIRE(finite(o.spring_tolerance) && o.spring_tolerance >= 0 && o.spring_tolerance < 1,
               "--spring-tolerance " << o.spring_tolerance << " must be in [0, 1)");
   DEL_REQUIRE(finite(o.spring_exponent) && o.spring_exponent >= 0.5 && o.spring_exponent <= 4,
               "--spring-exponent " << o.spring_exponent << " must be in [0.5, 4]");
-  DEL_REQUIRE(finite(o.steady_drop) && o.steady_drop > 0 && o.steady_drop < 1, "--steady-drop " << o.steady_drop << " must be in (0, 1)");
+  DEL_REQUIRE(finite(o.steady_drop) && o.steady_drop > 0 && o.steady_drop < 1,
+              "--steady-drop " << o.steady_drop << " must be in (0, 1)");
   DEL_REQUIRE(o.steady_max_steps >= 1, "--steady-max-steps " << o.steady_max_steps << " must be >= 1");
   DEL_REQUIRE(finite(so.kick_velocity) && so.kick_velocity >= 0 && so.kick_velocity <= 100,
               "--kick-velocity " << so.kick_velocity << " must be in [0, 100] m/s");
   DEL_REQUIRE(finite(so.safety) && so.safety > 0 && so.safety <= 1, "--safety " << so.safety << " outside (0, 1]");
-  DEL_REQUIRE(so.rotary_scaling >= 1 && so.rotary_scaling <= 100 && so.in_plane_scaling >= 1 && so.in_plane_scaling <= 100,
-              "mass scaling factors must be in [1, 100] (--rotary-scaling " << so.rotary_scaling << ", --in-plane-scaling "
-                                                                             << so.in_plane_scaling << ")");
+  DEL_REQUIRE(
+      so.rotary_scaling >= 1 && so.rotary_scaling <= 100 && so.in_plane_scaling >= 1 && so.in_plane_scaling <= 100,
+      "mass scaling factors must be in [1, 100] (--rotary-scaling " << so.rotary_scaling << ", --in-plane-scaling "
+                                                                    << so.in_plane_scaling << ")");
   DEL_REQUIRE(std::isfinite(so.in_plane_selective) && so.in_plane_selective >= 0 && so.in_plane_selective <= 100,
               "--selective-mass " << so.in_plane_selective << " must be in [0, 100]");
   DEL_REQUIRE(so.tip_load == 0, "--tip-load is a start of the structure-only run; a coupled run starts from a kick");
@@ -45,8 +51,8 @@ void check_options(const CoupledRunOptions& o, const solver::StructureRunOptions
 void check_wing_nodes(const CoupledInputs& in) {
   const Points3& s = in.coupling.surface.nodes;
   const Points3& x = in.mesh.x;
-  DEL_REQUIRE(x.rows() >= s.rows(), in.mesh_file->path() << " has " << x.rows() << " nodes, fewer than the "
-                                                          << s.rows() << " wing-surface nodes of " << in.wing_file->path());
+  DEL_REQUIRE(x.rows() >= s.rows(), in.mesh_file->path() << " has " << x.rows() << " nodes, fewer than the " << s.rows()
+                                                         << " wing-surface nodes of " << in.wing_file->path());
   double worst = 0;
   Index at = 0;
   for (Index i = 0; i < s.rows(); ++i) {
@@ -57,9 +63,10 @@ void check_wing_nodes(const CoupledInputs& in) {
     }
   }
   const double tol = 1e-9 * std::max(in.root_chord, 1e-3);
-  DEL_REQUIRE(worst <= tol, in.mesh_file->path() << ": node " << at << " is " << worst << " m from wing-surface node " << at
-                                                 << " of " << in.wing_file->path() << " (at " << s(at, 0) << ", " << s(at, 1)
-                                                 << ", " << s(at, 2) << "); the wing nodes must come first, in wing.h5 order");
+  DEL_REQUIRE(worst <= tol, in.mesh_file->path()
+                                << ": node " << at << " is " << worst << " m from wing-surface node " << at << " of "
+                                << in.wing_file->path() << " (at " << s(at, 0) << ", " << s(at, 1) << ", " << s(at, 2)
+                                << "); the wing nodes must come first, in wing.h5 order");
   for (Index i = 0; i < s.rows(); ++i)
     DEL_REQUIRE(in.node_tags[static_cast<std::size_t>(i)] & 1,
                 in.mesh_file->path() << ": wing-surface node " << i << " carries no wing tag (1) in /node_tags");
@@ -71,9 +78,9 @@ std::string fingerprint(const CoupledInputs& in, const CoupledRunOptions& o, con
   os << "mesh " << in.mesh_file->uuid() << "\nwing " << in.wing_file->uuid() << "\nmodes " << in.modes_file->uuid()
      << "\nrigid " << o.rigid << "\nkick_mode " << in.kick_mode << "\nkick_velocity " << so.kick_velocity
      << "\nrotary_scaling " << so.rotary_scaling << "\nin_plane_scaling " << so.in_plane_scaling
-     << "\nin_plane_selective " << so.in_plane_selective << "\nsafety " << so.safety
-     << "\nspring_sweeps " << o.spring_sweeps << "\nspring_tolerance " << o.spring_tolerance << "\nstate_every "
-     << o.state_every << "\nsnapshots_per_cycle " << o.snapshots_per_cycle << "\n"
+     << "\nin_plane_selective " << so.in_plane_selective << "\nsafety " << so.safety << "\nspring_sweeps "
+     << o.spring_sweeps << "\nspring_tolerance " << o.spring_tolerance << "\nstate_every " << o.state_every
+     << "\nsnapshots_per_cycle " << o.snapshots_per_cycle << "\n"
      << in.conditions.to_toml();
   // Appended only for the per-step mode, so that stage-mode run folders of earlier versions resume.
   if (o.mesh_update == MeshUpdate::step) os << "mesh_update step\n";
@@ -129,12 +136,13 @@ fluid::State read_start_flow(const std::string& path, const CoupledInputs& in) {
   const double mach = f.root().attr_double("mach"), a = f.root().attr_double("speed_of_sound"),
                gamma = f.root().attr_double("gamma"), alpha = f.root().attr_double("alpha_deg"),
                rho = f.root().attr_double("density");
-  DEL_REQUIRE(same(mach, c.mach) && same(a, c.speed_of_sound) && same(gamma, c.gamma) && std::abs(alpha - c.alpha_deg) <= 1e-12,
-              "--start-flow " << path << " is a flow at Mach " << mach << ", speed of sound " << a << " m/s, gamma " << gamma
-                              << ", alpha " << alpha << " deg; this run is at Mach " << c.mach << ", " << c.speed_of_sound
-                              << " m/s, gamma " << c.gamma << ", alpha " << c.alpha_deg
-                              << " deg. A steady flow is reused across densities only (an exact rescaling of W); "
-                                 "other changes need their own steady run");
+  DEL_REQUIRE(
+      same(mach, c.mach) && same(a, c.speed_of_sound) && same(gamma, c.gamma) && std::abs(alpha - c.alpha_deg) <= 1e-12,
+      "--start-flow " << path << " is a flow at Mach " << mach << ", speed of sound " << a << " m/s, gamma " << gamma
+                      << ", alpha " << alpha << " deg; this run is at Mach " << c.mach << ", " << c.speed_of_sound
+                      << " m/s, gamma " << c.gamma << ", alpha " << c.alpha_deg
+                      << " deg. A steady flow is reused across densities only (an exact rescaling of W); "
+                         "other changes need their own steady run");
   if (rho != c.density) r.w *= c.density / rho;
   return std::move(r.w);
 }

@@ -32,19 +32,19 @@ struct CoupledRunOptions {
   long max_steps = 0;  ///< > 0: stop after this many steps in total
 
   // Cadences.
-  long checkpoint_every = 5000;     ///< steps between checkpoints (0: only at the end and on stop)
-  double checkpoint_minutes = 30;   ///< wall minutes between checkpoints (0: off)
-  int keep_checkpoints = 3;         ///< newest K kept
-  double status_seconds = 10;       ///< wall seconds between status-file updates
-  double snapshots_per_cycle = 8;   ///< flow snapshots per first-bending cycle (0: none)
-  long state_every = 20;            ///< steps between samples of the structural state
-  double max_wall = 0;              ///< s; > 0: stop (exit 4, checkpoint) before this wall time is used
+  long checkpoint_every = 5000;    ///< steps between checkpoints (0: only at the end and on stop)
+  double checkpoint_minutes = 30;  ///< wall minutes between checkpoints (0: off)
+  int keep_checkpoints = 3;        ///< newest K kept
+  double status_seconds = 10;      ///< wall seconds between status-file updates
+  double snapshots_per_cycle = 8;  ///< flow snapshots per first-bending cycle (0: none)
+  long state_every = 20;           ///< steps between samples of the structural state
+  double max_wall = 0;             ///< s; > 0: stop (exit 4, checkpoint) before this wall time is used
 
   // Mesh motion (libdel/motion).
-  int spring_sweeps = 3;            ///< Gauss-Seidel sweeps per mesh move (with the predictor)
-  double spring_tolerance = 0;      ///< > 0: sweep to this relative tolerance instead
-  double spring_exponent = 1;       ///< edge stiffness k = 1 / L^p (Batina: p = 1); p > 1 stiffens the
-                                    ///< small cells at the wing so they follow it more rigidly
+  int spring_sweeps = 3;                      ///< Gauss-Seidel sweeps per mesh move (with the predictor)
+  double spring_tolerance = 0;                ///< > 0: sweep to this relative tolerance instead
+  double spring_exponent = 1;                 ///< edge stiffness k = 1 / L^p (Batina: p = 1); p > 1 stiffens the
+                                              ///< small cells at the wing so they follow it more rigidly
   MeshUpdate mesh_update = MeshUpdate::step;  ///< when the mesh moves (see MeshUpdate)
 
   // Steady start-up (when no --start-flow): local time steps to this drop, at most this many steps.

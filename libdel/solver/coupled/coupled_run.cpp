@@ -29,7 +29,11 @@ double Amplitude::growth_per_cycle() const {
 
 CoupledRun::CoupledRun(const CoupledRunOptions& options, const flowrun::FlowRunOptions& flow,
                        const solver::StructureRunOptions& structure, const io::Provenance& provenance, const Log& log)
-    : o_(options), fo_(flow), so_(structure), prov_(provenance), log_(log),
+    : o_(options),
+      fo_(flow),
+      so_(structure),
+      prov_(provenance),
+      log_(log),
       plate_dt_(std::numeric_limits<double>::infinity()) {}
 
 CoupledRunSummary CoupledRun::run() {

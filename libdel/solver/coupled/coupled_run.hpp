@@ -22,16 +22,16 @@
 namespace del::coupled {
 
 struct CoupledRunSummary {
-  std::string status;        ///< finished | stopped
+  std::string status;  ///< finished | stopped
   long steps = 0, steps_this_run = 0;
   double end_time = 0, cycles = 0, dt_last = 0;
-  double seconds = 0;        ///< wall time of the marching
-  double output_seconds = 0; ///< wall time of history, snapshots, checkpoints, status
-  CoupledTimings timings;    ///< CPU seconds per part
-  double air_work = 0;       ///< J: work done by the air on the wing
+  double seconds = 0;         ///< wall time of the marching
+  double output_seconds = 0;  ///< wall time of history, snapshots, checkpoints, status
+  CoupledTimings timings;     ///< CPU seconds per part
+  double air_work = 0;        ///< J: work done by the air on the wing
   Index n_nodes = 0, n_tets = 0;
-  std::string checkpoint;    ///< the last one written
-  std::string steady_flow;   ///< flow.h5 of the steady start-up this run computed ("" : given or resumed)
+  std::string checkpoint;   ///< the last one written
+  std::string steady_flow;  ///< flow.h5 of the steady start-up this run computed ("" : given or resumed)
 };
 
 /// The whole run. `flow` and `structure` carry the options the coupled run shares with the flow

@@ -46,14 +46,14 @@ class Amplitude {
  private:
   double period_;
   std::deque<std::pair<double, double>> window_;
-  long cycle_ = -1;                  ///< index of the period the last sample fell in
-  std::vector<double> per_cycle_;    ///< amplitude at the end of each whole period seen
+  long cycle_ = -1;                ///< index of the period the last sample fell in
+  std::vector<double> per_cycle_;  ///< amplitude at the end of each whole period seen
 };
 
 class CoupledRun {
  public:
-  CoupledRun(const CoupledRunOptions& options, const flowrun::FlowRunOptions& flow, const solver::StructureRunOptions& structure,
-             const io::Provenance& provenance, const Log& log);
+  CoupledRun(const CoupledRunOptions& options, const flowrun::FlowRunOptions& flow,
+             const solver::StructureRunOptions& structure, const io::Provenance& provenance, const Log& log);
   CoupledRun(const CoupledRun&) = delete;
   CoupledRun& operator=(const CoupledRun&) = delete;
 
@@ -78,7 +78,7 @@ class CoupledRun {
   void report_progress(Progress& progress) const;
 
   // ---- outputs.cpp ----
-  void record();                                  ///< one history row (and a state sample)
+  void record();  ///< one history row (and a state sample)
   void write_checkpoint_of(const CoupledState& s);
   void update_status(const std::string& state);
   void fail(const std::string& state, const std::string& message);  ///< closes history, status

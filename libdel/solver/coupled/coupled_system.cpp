@@ -28,7 +28,8 @@ void CoupledSystem::set_state(const CoupledState& s) {
     return;
   }
   const Index nd = parts_.plate->n_dofs();
-  DEL_REQUIRE(s.q.size() == nd && s.v.size() == nd, "coupled state has " << s.q.size() << " plate freedoms, the plate " << nd);
+  DEL_REQUIRE(s.q.size() == nd && s.v.size() == nd,
+              "coupled state has " << s.q.size() << " plate freedoms, the plate " << nd);
   s_.q = s.q;
   s_.v = s.v;
   s_.time = s.time;

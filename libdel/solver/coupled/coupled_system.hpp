@@ -34,11 +34,11 @@ namespace del::coupled {
 struct CoupledState {
   double time = 0;
   long step = 0;
-  fluid::State w;                  ///< 5 x n conserved variables
-  Points3 x;                       ///< n x 3 mesh positions at `time`
-  Eigen::VectorXd q, v;            ///< plate displacement and rate (5 per node)
+  fluid::State w;        ///< 5 x n conserved variables
+  Points3 x;             ///< n x 3 mesh positions at `time`
+  Eigen::VectorXd q, v;  ///< plate displacement and rate (5 per node)
   motion::InteriorMotionState motion;
-  double air_work = 0;             ///< J, work done by the air on the wing since the start
+  double air_work = 0;  ///< J, work done by the air on the wing since the start
 };
 
 struct CoupledEnergies {

@@ -33,8 +33,8 @@ void CoupledRun::advance(double dt) {
     if (e.code() != Exit::compute) throw;
     write_checkpoint_of(sys_->step_start());
     fail("failed", e.what());
-    DEL_FAIL(compute, e.what() << "\nlast good state (t = " << sys_->step_start().time << " s, step " << sys_->step_start().step
-                               << ") saved to " << sum_.checkpoint);
+    DEL_FAIL(compute, e.what() << "\nlast good state (t = " << sys_->step_start().time << " s, step "
+                               << sys_->step_start().step << ") saved to " << sum_.checkpoint);
   }
   dt_last_ = dt;
 }
@@ -44,8 +44,8 @@ void CoupledRun::report_progress(Progress& progress) const {
   const double growth = amplitude_->growth_per_cycle();
   char g[40] = "";
   if (growth > 0) std::snprintf(g, sizeof g, ", growth x%.3f/cycle", growth);
-  std::snprintf(detail, sizeof detail, "%.2f of %.4g cycles, tip amplitude %.3g c%s", sys_->time() / period_, end_time_ / period_,
-                amplitude_->value() / in_.root_chord, g);
+  std::snprintf(detail, sizeof detail, "%.2f of %.4g cycles, tip amplitude %.3g c%s", sys_->time() / period_,
+                end_time_ / period_, amplitude_->value() / in_.root_chord, g);
   progress.update(sys_->time(), detail);
 }
 
@@ -53,9 +53,10 @@ void CoupledRun::march() {
   {
     const auto& c = in_.conditions;
     std::ostringstream os;
-    os << (o_.rigid ? "rigid-wing" : "coupled") << " run: " << sum_.n_nodes << " nodes, " << sum_.n_tets << " tets; Mach " << c.mach
-       << ", density " << c.density << " kg/m^3; to t = " << end_time_ << " s (" << end_time_ / period_
-       << " first-bending cycles of " << period_ << " s)" << (resume_from_ ? ", resumed from " + resume_from_->path : "");
+    os << (o_.rigid ? "rigid-wing" : "coupled") << " run: " << sum_.n_nodes << " nodes, " << sum_.n_tets
+       << " tets; Mach " << c.mach << ", density " << c.density << " kg/m^3; to t = " << end_time_ << " s ("
+       << end_time_ / period_ << " first-bending cycles of " << period_ << " s)"
+       << (resume_from_ ? ", resumed from " + resume_from_->path : "");
     log_.note(os.str());
   }
   const solver::StopOnSignal signals;

@@ -9,10 +9,28 @@
 namespace del::coupled {
 namespace {
 
-const std::vector<std::string> history_columns = {
-    "time", "step", "dt", "tip_le_u", "tip_le_v", "tip_le_w", "tip_te_u", "tip_te_v", "tip_te_w",
-    "tip_plunge", "tip_pitch", "tip_plunge_chords", "tip_pitch_deg", "CL", "CD", "CM",
-    "kinetic_energy", "strain_energy", "external_work", "min_volume_ratio", "min_quality", "residual"};
+const std::vector<std::string> history_columns = {"time",
+                                                  "step",
+                                                  "dt",
+                                                  "tip_le_u",
+                                                  "tip_le_v",
+                                                  "tip_le_w",
+                                                  "tip_te_u",
+                                                  "tip_te_v",
+                                                  "tip_te_w",
+                                                  "tip_plunge",
+                                                  "tip_pitch",
+                                                  "tip_plunge_chords",
+                                                  "tip_pitch_deg",
+                                                  "CL",
+                                                  "CD",
+                                                  "CM",
+                                                  "kinetic_energy",
+                                                  "strain_energy",
+                                                  "external_work",
+                                                  "min_volume_ratio",
+                                                  "min_quality",
+                                                  "residual"};
 
 }  // namespace
 
@@ -43,7 +61,8 @@ void CoupledRun::open_outputs() {
   sc.q_inf = c.dynamic_pressure();
   if (o_.snapshots_per_cycle > 0) {
     snapshots_.emplace(sc);
-    if (resume_from_) snapshots_->resume(resume_from_->extras.snapshots, snapshot_times(o_.run_dir, resume_from_->extras.snapshots));
+    if (resume_from_)
+      snapshots_->resume(resume_from_->extras.snapshots, snapshot_times(o_.run_dir, resume_from_->extras.snapshots));
   }
   snapshot_interval_ = o_.snapshots_per_cycle > 0 ? period_ / o_.snapshots_per_cycle : 0;
   amplitude_.emplace(period_);
@@ -66,10 +85,28 @@ void CoupledRun::record() {
   cl_last_ = k.cl;
   const auto& e = sys_->energies();
   const auto& v = sys_->volumes();
-  const double row[] = {sys_->time(), static_cast<double>(sys_->step_count()), dt_last_, tip.le(0), tip.le(1), tip.le(2),
-                        tip.te(0), tip.te(1), tip.te(2), tip.plunge, tip.pitch, tip.plunge / in_.root_chord,
-                        tip.pitch * 180.0 / M_PI, k.cl, k.cd, k.cm, e.kinetic, e.strain, e.air_work, v.min_ratio,
-                        v.min_quality, flow_->residual_rms()};
+  const double row[] = {sys_->time(),
+                        static_cast<double>(sys_->step_count()),
+                        dt_last_,
+                        tip.le(0),
+                        tip.le(1),
+                        tip.le(2),
+                        tip.te(0),
+                        tip.te(1),
+                        tip.te(2),
+                        tip.plunge,
+                        tip.pitch,
+                        tip.plunge / in_.root_chord,
+                        tip.pitch * 180.0 / M_PI,
+                        k.cl,
+                        k.cd,
+                        k.cm,
+                        e.kinetic,
+                        e.strain,
+                        e.air_work,
+                        v.min_ratio,
+                        v.min_quality,
+                        flow_->residual_rms()};
   history_->add_series(row);
   if (!o_.rigid && sys_->step_count() % o_.state_every == 0)
     history_->add_state(sys_->time(), std::span<const double>(st.q.data(), static_cast<std::size_t>(st.q.size())),

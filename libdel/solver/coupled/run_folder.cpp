@@ -12,8 +12,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // The steady rigid-wing flow of the start-up, computed into <run>/steady/ by the flow run.
-std::string compute_steady_flow(const CoupledRunOptions& o, const flowrun::FlowRunOptions& fo, const io::Provenance& prov,
-                                const Log& log) {
+std::string compute_steady_flow(const CoupledRunOptions& o, const flowrun::FlowRunOptions& fo,
+                                const io::Provenance& prov, const Log& log) {
   flowrun::FlowRunOptions s = fo;
   s.mesh = o.mesh;
   s.wing = o.wing;
@@ -48,12 +48,15 @@ void CoupledRun::open_folder() {
     for (const auto& s : skipped) log_.note("warning: skipping damaged checkpoint " + s);
     DEL_REQUIRE(resume_from_, "--resume: no valid checkpoint in " << ckpt_dir_);
     DEL_REQUIRE(resume_from_->extras.fingerprint == in_.fingerprint,
-                "--resume: " << resume_from_->path << " was written with other inputs or settings; they must match:\n--- checkpoint\n"
-                             << resume_from_->extras.fingerprint << "--- this run\n" << in_.fingerprint);
+                "--resume: " << resume_from_->path
+                             << " was written with other inputs or settings; they must match:\n--- checkpoint\n"
+                             << resume_from_->extras.fingerprint << "--- this run\n"
+                             << in_.fingerprint);
     DEL_REQUIRE(fs::exists(hist_path_), "--resume: " << hist_path_ << " is missing");
   } else {
     DEL_REQUIRE(!fs::exists(hist_path_) && list_checkpoints(ckpt_dir_).empty(),
-                o_.run_dir << " already holds a run (history.h5 or checkpoints): add --resume to continue it, or choose another folder");
+                o_.run_dir << " already holds a run (history.h5 or checkpoints): add --resume to continue it, or "
+                              "choose another folder");
   }
   if (!resume_from_ && !o_.start_flow.empty()) start_w_ = read_start_flow(o_.start_flow, in_);
 

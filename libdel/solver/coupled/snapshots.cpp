@@ -30,11 +30,12 @@ SnapshotWriter::SnapshotWriter(SnapshotContext c) : c_(std::move(c)) {
   const std::string tmp = topo + ".tmp";
   {
     auto f = h5::File::create(tmp);
-    f.root().write<std::int32_t>("tets", std::span<const std::int32_t>(c_.tets.data(), static_cast<std::size_t>(c_.tets.size())),
-                                 {static_cast<std::uint64_t>(c_.tets.rows()), 4});
-    f.root().write<std::int32_t>("wing_tris",
-                                 std::span<const std::int32_t>(c_.wing_tris.data(), static_cast<std::size_t>(c_.wing_tris.size())),
-                                 {static_cast<std::uint64_t>(c_.wing_tris.rows()), 3});
+    f.root().write<std::int32_t>(
+        "tets", std::span<const std::int32_t>(c_.tets.data(), static_cast<std::size_t>(c_.tets.size())),
+        {static_cast<std::uint64_t>(c_.tets.rows()), 4});
+    f.root().write<std::int32_t>(
+        "wing_tris", std::span<const std::int32_t>(c_.wing_tris.data(), static_cast<std::size_t>(c_.wing_tris.size())),
+        {static_cast<std::uint64_t>(c_.wing_tris.rows()), 3});
     f.close();
   }
   fs::rename(tmp, topo);
@@ -61,7 +62,8 @@ void SnapshotWriter::write(double t, const Points3& x, const fluid::State& w) {
   }
   const Index ns = c_.n_surface;
   std::vector<double> cp(static_cast<std::size_t>(ns));
-  for (Index i = 0; i < ns; ++i) cp[static_cast<std::size_t>(i)] = (p[static_cast<std::size_t>(i)] - c_.p_inf) / c_.q_inf;
+  for (Index i = 0; i < ns; ++i)
+    cp[static_cast<std::size_t>(i)] = (p[static_cast<std::size_t>(i)] - c_.p_inf) / c_.q_inf;
 
   const fs::path dir = fs::path(c_.run_dir) / "snapshots";
   const std::string path = (dir / snapshot_name(count())).string(), tmp = path + ".tmp";
@@ -71,7 +73,8 @@ void SnapshotWriter::write(double t, const Points3& x, const fluid::State& w) {
     r.set_attr("time", t);
     const auto un = static_cast<std::uint64_t>(n);
     r.write<double>("x", std::span<const double>(x.data(), static_cast<std::size_t>(x.size())), {un, 3});
-    r.write<double>("wing_x", std::span<const double>(x.data(), static_cast<std::size_t>(3 * ns)), {static_cast<std::uint64_t>(ns), 3});
+    r.write<double>("wing_x", std::span<const double>(x.data(), static_cast<std::size_t>(3 * ns)),
+                    {static_cast<std::uint64_t>(ns), 3});
     r.write<double>("density", rho, {un});
     r.write<double>("pressure", p, {un});
     r.write<double>("mach", mach, {un});
@@ -89,7 +92,8 @@ void SnapshotWriter::write_xdmf() const {
   const Index ns = c_.n_surface;
   std::ostringstream o;
   o.precision(17);
-  auto item = [&](const std::string& file, const std::string& path, const std::string& dims, const char* type, int prec) {
+  auto item = [&](const std::string& file, const std::string& path, const std::string& dims, const char* type,
+                  int prec) {
     o << "          <DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << prec
       << "\" Format=\"HDF\">snapshots/" << file << ":" << path << "</DataItem>\n";
   };

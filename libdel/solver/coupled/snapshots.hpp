@@ -14,8 +14,8 @@ namespace del::coupled {
 
 struct SnapshotContext {
   std::string run_dir;
-  Tets tets;                 ///< volume cells
-  Tris wing_tris;            ///< wing surface triangles (first n_surface nodes)
+  Tets tets;       ///< volume cells
+  Tris wing_tris;  ///< wing surface triangles (first n_surface nodes)
   Index n_nodes = 0, n_surface = 0;
   double gamma = 1.4, p_inf = 0, q_inf = 0;  ///< for Mach and Cp
 };

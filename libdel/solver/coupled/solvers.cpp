@@ -11,7 +11,8 @@ namespace del::coupled {
 
 void CoupledRun::build_solvers() {
   const auto& c = in_.conditions;
-  flow_.emplace(fluid::build_edge_topology(in_.mesh.x, in_.mesh.tets, in_.mesh.faces), c.free_stream(), c.numerics, comm_, comm_);
+  flow_.emplace(fluid::build_edge_topology(in_.mesh.x, in_.mesh.tets, in_.mesh.faces), c.free_stream(), c.numerics,
+                comm_, comm_);
   flow_->set_mesh(in_.mesh.x);
   const auto& plate_mesh = in_.plate.mesh;
   CoupledSystem::Parts parts;
@@ -33,7 +34,8 @@ void CoupledRun::build_solvers() {
     log_.note(os.str());
   }
   sys_.emplace(*flow_, parts, c.gamma, o_.mesh_update);
-  if (c.dt > 0) DEL_REQUIRE(c.dt <= plate_dt_, "--dt " << c.dt << " s exceeds the plate's stable step " << plate_dt_ << " s");
+  if (c.dt > 0)
+    DEL_REQUIRE(c.dt <= plate_dt_, "--dt " << c.dt << " s exceeds the plate's stable step " << plate_dt_ << " s");
 }
 
 }  // namespace del::coupled

@@ -7,19 +7,19 @@
 namespace del::coupled {
 
 struct RunStatus {
-  std::string state;            ///< starting | steady | running | finished | stopped | failed
+  std::string state;  ///< starting | steady | running | finished | stopped | failed
   long step = 0;
-  double time = 0, end_time = 0;  ///< s
+  double time = 0, end_time = 0;             ///< s
   double cycles_done = 0, cycles_total = 0;  ///< first-bending periods
-  double dt = 0;                ///< s, last step
-  double wall_per_step = 0;     ///< s, mean over the recent steps
-  double eta = 0;               ///< s of wall time to the end (estimate)
-  double tip_plunge = 0;        ///< m, now
-  double tip_amplitude = 0;     ///< m, max |plunge| over the last first-bending period
-  double root_chord = 0;        ///< m
-  double min_volume_ratio = 1;  ///< smallest cell volume / reference volume, last step
-  std::string checkpoint;       ///< latest checkpoint ("" : none yet)
-  std::string message;          ///< why it stopped or failed
+  double dt = 0;                             ///< s, last step
+  double wall_per_step = 0;                  ///< s, mean over the recent steps
+  double eta = 0;                            ///< s of wall time to the end (estimate)
+  double tip_plunge = 0;                     ///< m, now
+  double tip_amplitude = 0;                  ///< m, max |plunge| over the last first-bending period
+  double root_chord = 0;                     ///< m
+  double min_volume_ratio = 1;               ///< smallest cell volume / reference volume, last step
+  std::string checkpoint;                    ///< latest checkpoint ("" : none yet)
+  std::string message;                       ///< why it stopped or failed
 };
 
 void write_status(const std::string& path, const RunStatus& s);

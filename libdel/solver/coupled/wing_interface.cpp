@@ -23,9 +23,9 @@ corotational::FollowerPressure make_follower(const structure::PlateMesh& plate, 
 WingInterface::WingInterface(const structure::PlateMesh& plate, coupling::WingCouplingData data)
     : plate_(plate), data_(std::move(data)), follower_(make_follower(plate, data_.rule)) {
   DEL_REQUIRE(data_.n_plate_nodes == plate.n_nodes() && data_.n_plate_tris == plate.n_tris(),
-              "wing.h5: the coupling data are for a plate of " << data_.n_plate_nodes << " nodes / " << data_.n_plate_tris
-                                                               << " triangles, /structure has " << plate.n_nodes() << " / "
-                                                               << plate.n_tris());
+              "wing.h5: the coupling data are for a plate of " << data_.n_plate_nodes << " nodes / "
+                                                               << data_.n_plate_tris << " triangles, /structure has "
+                                                               << plate.n_nodes() << " / " << plate.n_tris());
   plate_x_.resize(plate.n_nodes(), 3);
   directors_.resize(plate.n_nodes(), 3);
   surface_x_.resize(n_surface(), 3);

@@ -33,9 +33,9 @@ DelrunResult run_coupled_mode(DelrunOptions& d, const io::Provenance& prov, cons
   os.precision(4);
   os << "delrun coupled: " << r.status << " at t = " << r.end_time << " s (" << r.cycles << " first-bending cycles, "
      << r.steps << " steps, " << r.steps_this_run << " this run, " << r.seconds << " s wall); per step CPU ms: flow "
-     << 1e3 * t.flow / steps << ", mesh motion " << 1e3 * t.motion / steps << ", structure " << 1e3 * t.structure / steps
-     << ", coupling " << 1e3 * t.coupling / steps << ", output (wall) " << 1e3 * r.output_seconds / steps
-     << "; work of the air " << r.air_work << " J; checkpoint " << r.checkpoint;
+     << 1e3 * t.flow / steps << ", mesh motion " << 1e3 * t.motion / steps << ", structure "
+     << 1e3 * t.structure / steps << ", coupling " << 1e3 * t.coupling / steps << ", output (wall) "
+     << 1e3 * r.output_seconds / steps << "; work of the air " << r.air_work << " J; checkpoint " << r.checkpoint;
   log.result(os.str());
   DelrunResult res;
   res.mode = Mode::coupled;
@@ -68,7 +68,8 @@ DelrunResult run_structure_mode(DelrunOptions& d, const io::Provenance& prov, co
      << r.seconds_per_step * 1e3 << " ms/step, max energy error " << r.energy_drift
      << (r.stopped ? " (stopped by signal)" : "");
   log.result(os.str());
-  if (r.stopped) DEL_FAIL(stopped, "stopped by signal at t = " << r.end_time << " s; history flushed (no checkpoint yet)");
+  if (r.stopped)
+    DEL_FAIL(stopped, "stopped by signal at t = " << r.end_time << " s; history flushed (no checkpoint yet)");
   DelrunResult res;
   res.mode = Mode::structure_only;
   res.history = (fs::path(d.run_dir) / "history.h5").string();
@@ -79,20 +80,25 @@ DelrunResult run_structure_mode(DelrunOptions& d, const io::Provenance& prov, co
 
 Mode choose_mode(const DelrunOptions& d) {
   if (d.structure_only) {
-    DEL_REQUIRE(d.inputs.size() == 2, "delrun --structure-only: needs wing.h5 and modes.h5, got " << d.inputs.size() << " file");
+    DEL_REQUIRE(d.inputs.size() == 2,
+                "delrun --structure-only: needs wing.h5 and modes.h5, got " << d.inputs.size() << " file");
     return Mode::structure_only;
   }
   if (d.inputs.size() == 3) return Mode::coupled;
-  DEL_REQUIRE(!d.inputs.empty() && d.inputs.size() <= 2, "delrun: three inputs are a coupled run (mesh.h5 wing.h5 modes.h5); "
-                                                         "--structure-only takes wing.h5 modes.h5");
+  DEL_REQUIRE(!d.inputs.empty() && d.inputs.size() <= 2,
+              "delrun: three inputs are a coupled run (mesh.h5 wing.h5 modes.h5); "
+              "--structure-only takes wing.h5 modes.h5");
   return Mode::flow;
 }
 
 DelrunResult run_delrun(DelrunOptions d, const io::Provenance& prov, const Log& log) {
   switch (choose_mode(d)) {
-    case Mode::coupled: return run_coupled_mode(d, prov, log);
-    case Mode::flow: return run_flow_mode(d, prov, log);
-    case Mode::structure_only: return run_structure_mode(d, prov, log);
+    case Mode::coupled:
+      return run_coupled_mode(d, prov, log);
+    case Mode::flow:
+      return run_flow_mode(d, prov, log);
+    case Mode::structure_only:
+      return run_structure_mode(d, prov, log);
   }
   DEL_FAIL(compute, "internal error: unknown delrun mode");
 }

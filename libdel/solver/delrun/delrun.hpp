@@ -22,9 +22,9 @@ struct DelrunOptions {
   std::vector<std::string> inputs;  ///< see above
   std::string run_dir;              ///< -o
   bool structure_only = false;
-  std::string max_wall;             ///< coupled: "3600", "90m", "12h" ("" : no limit)
-  std::string mesh_update = "step"; ///< coupled: "stage" or "step"
-  flowrun::FlowRunOptions flow;     ///< conditions and numerics (flow and coupled runs)
+  std::string max_wall;              ///< coupled: "3600", "90m", "12h" ("" : no limit)
+  std::string mesh_update = "step";  ///< coupled: "stage" or "step"
+  flowrun::FlowRunOptions flow;      ///< conditions and numerics (flow and coupled runs)
   coupled::CoupledRunOptions coupled;
   solver::StructureRunOptions structure;  ///< kick, mass scaling, safety (coupled and structure-only runs)
 };
@@ -34,10 +34,10 @@ enum class Mode { coupled, flow, structure_only };
 /// What the run left in its folder, for the program's plots.
 struct DelrunResult {
   Mode mode = Mode::coupled;
-  bool rigid = false;        ///< coupled run of the rigid wing (no tip response)
-  std::string history;       ///< history.h5
-  std::string flow_file;     ///< flow.h5 (flow run)
-  std::string steady_flow;   ///< flow.h5 of the coupled run's steady start-up, when this run computed it
+  bool rigid = false;       ///< coupled run of the rigid wing (no tip response)
+  std::string history;      ///< history.h5
+  std::string flow_file;    ///< flow.h5 (flow run)
+  std::string steady_flow;  ///< flow.h5 of the coupled run's steady start-up, when this run computed it
 };
 
 /// The mode the inputs choose (exit 3 for a count that fits no mode).

@@ -41,7 +41,8 @@ class Sources {
   explicit Sources(const std::string& file) {
     if (!file.empty()) toml_.emplace(io::TomlReader::from_file(file));
   }
-  double number(const char* option, const char* key, std::optional<double> cli, const Range& range, std::optional<double> fallback) {
+  double number(const char* option, const char* key, std::optional<double> cli, const Range& range,
+                std::optional<double> fallback) {
     std::optional<double> from_file;
     if (toml_ && toml_->has(key)) from_file = toml_->number(key, range);  // checks the file's value
     if (cli) {
@@ -49,7 +50,8 @@ class Sources {
       return *cli;
     }
     if (from_file) return *from_file;
-    DEL_REQUIRE(fallback.has_value(), "option " << option << " (or key '" << key << "' of a --conditions file) is required");
+    DEL_REQUIRE(fallback.has_value(),
+                "option " << option << " (or key '" << key << "' of a --conditions file) is required");
     return *fallback;
   }
   std::optional<std::string> string(const char* key) {
@@ -69,10 +71,14 @@ class Sources {
 
 const char* kind_name(fluid::BoundaryKind kind) {
   switch (kind) {
-    case fluid::BoundaryKind::slip_wall: return "slip_wall";
-    case fluid::BoundaryKind::moving_wall: return "moving_wall";
-    case fluid::BoundaryKind::far_field: return "far_field";
-    case fluid::BoundaryKind::extrapolate: return "extrapolate";
+    case fluid::BoundaryKind::slip_wall:
+      return "slip_wall";
+    case fluid::BoundaryKind::moving_wall:
+      return "moving_wall";
+    case fluid::BoundaryKind::far_field:
+      return "far_field";
+    case fluid::BoundaryKind::extrapolate:
+      return "extrapolate";
   }
   return "?";
 }
@@ -129,15 +135,17 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
     gas_names.emplace_back(g.name);
     if (gas == g.name) model = &g;
   }
-  DEL_REQUIRE(model, "unknown gas '" << gas << "'" << did_you_mean(gas, gas_names) << "; expected air or r134a (--gas)");
+  DEL_REQUIRE(model,
+              "unknown gas '" << gas << "'" << did_you_mean(gas, gas_names) << "; expected air or r134a (--gas)");
   c.gas = gas;
   c.gamma = src.number("--gamma", "gamma", o.gamma, {1.0, 5.0 / 3.0, true, false, ""}, model->gamma);
   const bool a_given = o.speed_of_sound.has_value() || src.has("speed_of_sound");
   const bool t_given = o.temperature.has_value() || src.has("temperature");
   DEL_REQUIRE(!(a_given && t_given), "give either --speed-of-sound or --temperature, not both");
-  const double t = src.number("--temperature", "temperature", o.temperature, {0.0, 5000.0, true, false, "K"}, isa_temperature);
-  c.speed_of_sound = src.number("--speed-of-sound", "speed_of_sound", o.speed_of_sound, {0.0, 5000.0, true, false, "m/s"},
-                                std::sqrt(c.gamma * model->r_gas * t));
+  const double t =
+      src.number("--temperature", "temperature", o.temperature, {0.0, 5000.0, true, false, "K"}, isa_temperature);
+  c.speed_of_sound = src.number("--speed-of-sound", "speed_of_sound", o.speed_of_sound,
+                                {0.0, 5000.0, true, false, "m/s"}, std::sqrt(c.gamma * model->r_gas * t));
   c.alpha_deg = src.number("--alpha", "alpha", o.alpha_deg, Range::closed(-30.0, 30.0, "deg"), 0.0);
 
   // Numerics: the CFL's stable range depends on the mass the steps use.
@@ -145,12 +153,13 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
   c.numerics.lumped_mass = o.lumped_mass;
   const bool lumped = c.steady || o.lumped_mass;
   const double cfl_hi = lumped ? cfl_max_lumped : cfl_max_consistent;
-  c.numerics.cfl = src.number("--cfl", "cfl", o.cfl, {0.0, cfl_hi, true, false, lumped ? "(lumped mass / local steps)" : "(consistent mass)"},
+  c.numerics.cfl = src.number("--cfl", "cfl", o.cfl,
+                              {0.0, cfl_hi, true, false, lumped ? "(lumped mass / local steps)" : "(consistent mass)"},
                               c.steady ? 1.5 : 0.8);
   c.numerics.k2 = src.number("--k2", "k2", o.k2, Range::closed(0.0, 2.0, ""), 0.25);
   c.numerics.k4 = src.number("--k4", "k4", o.k4, Range::closed(0.0, 0.1, ""), 1.0 / 256.0);
-  c.numerics.mass_sweeps = static_cast<int>(src.number("--mass-sweeps", "mass_sweeps", as_double(o.mass_sweeps),
-                                                       Range::closed(0, 20, ""), 3.0));
+  c.numerics.mass_sweeps = static_cast<int>(
+      src.number("--mass-sweeps", "mass_sweeps", as_double(o.mass_sweeps), Range::closed(0, 20, ""), 3.0));
 
   c.residual_drop = src.number("--residual-drop", "residual_drop", o.residual_drop, {0.0, 1.0, true, true, ""}, 1e-5);
   c.max_steps = static_cast<long>(src.number("--max-steps", "max_steps", as_double(o.max_steps),
@@ -158,7 +167,8 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
   c.duration = src.number("--duration", "duration", o.duration, {0.0, 1e6, false, false, "s"}, 0.0);
   c.dt = src.number("--dt", "dt", o.dt, {0.0, 1e3, true, false, "s"}, 0.0);
   // dt = 0 from the fallback means "stable step"; an explicit 0 is refused by the open range above.
-  if (!c.steady) DEL_REQUIRE(c.max_steps > 0 || c.duration > 0, "time-accurate run: give --max-steps or --duration (or --steady)");
+  if (!c.steady)
+    DEL_REQUIRE(c.max_steps > 0 || c.duration > 0, "time-accurate run: give --max-steps or --duration (or --steady)");
   if (c.steady) DEL_REQUIRE(c.max_steps > 0, "option --max-steps must be > 0 for a steady run");
   DEL_REQUIRE(o.history_every >= 1, "option --history-every = " << o.history_every << " must be >= 1");
   DEL_REQUIRE(o.progress_every >= 1, "option --progress-every = " << o.progress_every << " must be >= 1");
@@ -189,7 +199,8 @@ FlowConditions resolve_conditions(const FlowRunOptions& o) {
     } catch (const std::exception&) {
       used = 0;
     }
-    DEL_REQUIRE(used == eq && tag >= 0, "option --bc '" << item << "': tag '" << item.substr(0, eq) << "' is not a non-negative integer");
+    DEL_REQUIRE(used == eq && tag >= 0,
+                "option --bc '" << item << "': tag '" << item.substr(0, eq) << "' is not a non-negative integer");
     c.bc[tag] = parse_kind(item.substr(eq + 1), "option --bc '" + item + "'");
     c.bc_given.insert(tag);
   }

@@ -40,8 +40,8 @@ struct FlowConditions {
   fluid::FlowOptions numerics;
   double residual_drop = 1e-5;
   long max_steps = 0;
-  double duration = 0;  ///< 0: by max_steps
-  double dt = 0;        ///< 0: stable step
+  double duration = 0;                    ///< 0: by max_steps
+  double dt = 0;                          ///< 0: stable step
   std::map<int, fluid::BoundaryKind> bc;  ///< kind per tag (defaults plus overrides)
   std::set<int> bc_given;                 ///< tags named by --bc or the file (must exist in the mesh)
   double ref_area = 0, ref_chord = 0;     ///< 0: not given (wing.h5 or error)

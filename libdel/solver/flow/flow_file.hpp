@@ -27,8 +27,8 @@ struct Coefficients {
 
 /// Lift, drag, pitching moment of the moving-wall faces: CL along (-sin a, 0, cos a), CD along
 /// (cos a, 0, sin a) (a the angle of attack), CM = M_y / (q S c) (nose up positive).
-[[nodiscard]] Coefficients wing_coefficients(const fluid::FlowSolver& s, const fluid::State& w,
-                                             const FlowConditions& c, const Reference& ref);
+[[nodiscard]] Coefficients wing_coefficients(const fluid::FlowSolver& s, const fluid::State& w, const FlowConditions& c,
+                                             const Reference& ref);
 
 /// Writes <path> (atomically) and <path without .h5>.xdmf. `residual_rho` (n values or empty):
 /// the last density residual per node divided by its lumped mass (where a run does not converge).

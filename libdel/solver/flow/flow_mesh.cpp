@@ -26,7 +26,7 @@ FlowMesh read_flow_mesh(const io::InputFile& mesh, const FlowConditions& c) {
   }
   for (const int tag : c.bc_given)
     DEL_REQUIRE(present.count(tag), "boundary kind given for tag " << tag << ", but " << mesh.path()
-                                        << ":/boundary/tags has no face with that tag");
+                                                                   << ":/boundary/tags has no face with that tag");
   return m;
 }
 

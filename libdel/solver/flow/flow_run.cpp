@@ -86,7 +86,9 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
   const long step0 = at.step;
   at.status = "running";
   auto done = [&] {
-    if (c.steady) return at.step - step0 >= c.max_steps || (at.residual_first > 0 && at.residual <= c.residual_drop * at.residual_first);
+    if (c.steady)
+      return at.step - step0 >= c.max_steps ||
+             (at.residual_first > 0 && at.residual <= c.residual_drop * at.residual_first);
     if (c.max_steps > 0 && at.step >= c.max_steps) return true;
     return c.duration > 0 && at.time >= c.duration;
   };
@@ -122,7 +124,8 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
       at.status = "diverged";
       save(w_good, wing_coefficients(s, w_good, c, ref));
       DEL_FAIL(compute, "flow blew up at step " << before.step + 1 << " (t = " << before.time << " s): " << e.what()
-                                                << "; last good state (step " << before.step << ") saved to " << flow_file);
+                                                << "; last good state (step " << before.step << ") saved to "
+                                                << flow_file);
     }
     const bool last = done();
     if ((at.step - step0) % o.history_every == 0 || last) record(wing_coefficients(s, w, c, ref));
@@ -130,15 +133,17 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
       const auto k = wing_coefficients(s, w, c, ref);
       std::ostringstream os;
       os.precision(4);
-      os << "step " << at.step << (c.steady ? "" : "  t " + std::to_string(at.time) + " s") << "  residual " << at.residual
-         << " (drop " << at.residual / at.residual_first << ")  CL " << k.cl << "  CD " << k.cd << "  CM " << k.cm;
+      os << "step " << at.step << (c.steady ? "" : "  t " + std::to_string(at.time) + " s") << "  residual "
+         << at.residual << " (drop " << at.residual / at.residual_first << ")  CL " << k.cl << "  CD " << k.cd
+         << "  CM " << k.cm;
       log.note(os.str());
     }
   }
   sum.seconds = timer.seconds();
   sum.steps_this_run = at.step - step0;
   if (c.steady)
-    at.status = at.residual_first > 0 && at.residual <= c.residual_drop * at.residual_first ? "converged" : "step-limit";
+    at.status =
+        at.residual_first > 0 && at.residual <= c.residual_drop * at.residual_first ? "converged" : "step-limit";
   else
     at.status = c.duration > 0 && at.time >= c.duration ? "end-time" : "step-limit";
   sum.coef = wing_coefficients(s, w, c, ref);

@@ -13,10 +13,10 @@
 namespace del::flowrun {
 
 struct FlowRunSummary {
-  RunPoint end;           ///< final state's time, step, residuals, status
-  Coefficients coef;      ///< of the final state
+  RunPoint end;       ///< final state's time, step, residuals, status
+  Coefficients coef;  ///< of the final state
   long steps_this_run = 0;
-  double seconds = 0;     ///< wall-clock time of the marching
+  double seconds = 0;  ///< wall-clock time of the marching
   Index n_nodes = 0, n_tets = 0;
   std::string flow_file;  ///< path of flow.h5
 };

@@ -19,13 +19,14 @@ struct FlowRunOptions {
   std::string restart;     ///< flow.h5 to start from (optional)
 
   // Mode and stopping.
-  bool steady = false;      ///< local time stepping to a residual drop
+  bool steady = false;                  ///< local time stepping to a residual drop
   std::optional<double> residual_drop;  ///< steady: stop when residual / first residual <= this (default 1e-5)
-  std::optional<long> max_steps;  ///< steady: step limit (default 5000); time-accurate: total step count (0: by duration)
+  std::optional<long>
+      max_steps;  ///< steady: step limit (default 5000); time-accurate: total step count (0: by duration)
   std::optional<double> duration;  ///< time-accurate: end time (s, absolute, counted from the first run's t = 0)
   std::optional<double> dt;        ///< time-accurate: fixed step (s); not given: the stable step every step
-  long history_every = 1;   ///< steps between history rows
-  long progress_every = 50; ///< steps between residual lines on stderr
+  long history_every = 1;          ///< steps between history rows
+  long progress_every = 50;        ///< steps between residual lines on stderr
 
   // Free stream and gas (SI).
   std::optional<double> mach, density, speed_of_sound, temperature;

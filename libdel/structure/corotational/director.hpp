@@ -110,8 +110,7 @@ void director(const T& bx, const T& by, Eigen::Matrix<T, 3, 1>& d, Eigen::Matrix
 /// not be unit (the Jacobian is the derivative of this formula in all three components).
 /// Requires n_z > 0 (director within 90 degrees of the element normal).
 template <class T>
-void frame_rotations(const Eigen::Matrix<T, 3, 1>& n, Eigen::Matrix<T, 2, 1>& beta,
-                     Eigen::Matrix<T, 2, 3>& jac) {
+void frame_rotations(const Eigen::Matrix<T, 3, 1>& n, Eigen::Matrix<T, 2, 1>& beta, Eigen::Matrix<T, 2, 3>& jac) {
   // One reciprocal instead of seven divisions (this runs 3 times per triangle and force evaluation).
   const T inz = T(1.0) / n(2);
   const T inz2 = inz * inz;

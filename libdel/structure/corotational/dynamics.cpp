@@ -69,8 +69,10 @@ void ExplicitDynamics::step(PlateState& s, double dt, const LoadFunction& load, 
   s = st;
   s.time = s0.time + dt;
   // End-of-step force: the strain energy now, and stage 1 of the next step.
-  if (load) load(s.q, s.time, f_ext_);
-  else f_ext_.setZero(n);
+  if (load)
+    load(s.q, s.time, f_ext_);
+  else
+    f_ext_.setZero(n);
   energies.strain = net_force(s.q, f_ext_, cached_force_);
   cached_q_ = s.q;
   cached_time_ = s.time;

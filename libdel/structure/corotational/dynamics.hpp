@@ -64,7 +64,7 @@ class ExplicitDynamics {
   const CorotationalPlate& plate_;
   structure::SparseMatrix mass_;
   structure::DofMap dofs_;
-  MassSolver mass_solver_;  // M^-1 by the node-matrix LDLT (mass_solver.hpp)
+  MassSolver mass_solver_;         // M^-1 by the node-matrix LDLT (mass_solver.hpp)
   Eigen::VectorXd f_ext_, force_;  // work arrays
   // The net force at the end of the last step (it gives that state's strain energy) reused as
   // stage 1 of the next step when that step starts from the same state: 5 force evaluations a step.

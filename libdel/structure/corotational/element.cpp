@@ -138,7 +138,7 @@ T element_force(const ElementReference& ref, const Eigen::Matrix<T, n_elem_dof, 
     energy += w * (dot3<T>(ea, cen) + T(0.5) * dot3<T>(en, cen));
     ga += w * (Ba.transpose() * cen);
     const Eigen::Matrix<T, 3, 1> nforce = Ch * (ea + en);  // membrane force resultant N
-    Eigen::Matrix<T, 2, 1> gn;  // (d eps_n / d beta)^T N
+    Eigen::Matrix<T, 2, 1> gn;                             // (d eps_n / d beta)^T N
     gn << bt(0) * nforce(0) + bt(1) * nforce(2), bt(1) * nforce(1) + bt(0) * nforce(2);
     gb += w * (Rg.transpose() * gn);
   }
@@ -148,7 +148,8 @@ T element_force(const ElementReference& ref, const Eigen::Matrix<T, n_elem_dof, 
   force.template segment<3>(0) = -(f2 + f3);
   force.template segment<3>(5) = f2;
   force.template segment<3>(10) = f3;
-  for (int i = 0; i < 3; ++i) force.template segment<2>(5 * i + 3) = jb[i].transpose() * gp.template segment<2>(3 + 2 * i);
+  for (int i = 0; i < 3; ++i)
+    force.template segment<2>(5 * i + 3) = jb[i].transpose() * gp.template segment<2>(3 + 2 * i);
   return energy;
 }
 

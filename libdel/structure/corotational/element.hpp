@@ -47,13 +47,13 @@ using ElementMatrix = Eigen::Matrix<double, n_elem_dof, n_elem_dof>;
 
 /// What an element keeps from its reference (flat, stress-free) shape.
 struct ElementReference {
-  Eigen::Matrix3d X;                       ///< reference corner positions, one per row (m)
-  double l0 = 0, a0 = 0, b0 = 0;           ///< reference frame corners (l0, 0), (a0, b0)
-  double area = 0;                         ///< reference area (m^2)
-  Eigen::Matrix3d K_aa;                    ///< membrane stiffness on p_a (N/m)
-  Eigen::Matrix<double, 6, 6> K_bb;        ///< bending + shear stiffness on the corner rotations (N m)
-  Eigen::Matrix3d B_a;                     ///< eps_a = B_a p_a (1/m)
-  Eigen::Matrix3d C_h;                     ///< h C_n (N/m)
+  Eigen::Matrix3d X;                             ///< reference corner positions, one per row (m)
+  double l0 = 0, a0 = 0, b0 = 0;                 ///< reference frame corners (l0, 0), (a0, b0)
+  double area = 0;                               ///< reference area (m^2)
+  Eigen::Matrix3d K_aa;                          ///< membrane stiffness on p_a (N/m)
+  Eigen::Matrix<double, 6, 6> K_bb;              ///< bending + shear stiffness on the corner rotations (N m)
+  Eigen::Matrix3d B_a;                           ///< eps_a = B_a p_a (1/m)
+  Eigen::Matrix3d C_h;                           ///< h C_n (N/m)
   std::array<Eigen::Matrix<double, 2, 6>, 3> R;  ///< DST rotation field at the 3 points: beta = R_g b
 
   static ElementReference build(const Eigen::Matrix3d& corners, const structure::PlateMaterial& m);

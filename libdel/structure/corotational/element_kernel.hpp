@@ -22,9 +22,9 @@ namespace del::corotational {
 /// What the element kernel needs of a node: current position and director, and the director's
 /// Jacobian dd/d(beta_x, beta_y).
 struct NodeKinematics {
-  Eigen::Vector3d x;                ///< reference position + displacement (m)
-  Eigen::Vector3d d;                ///< director (director.hpp), unit
-  Eigen::Matrix<double, 3, 2> dd;   ///< d d / d(beta_x, beta_y)
+  Eigen::Vector3d x;               ///< reference position + displacement (m)
+  Eigen::Vector3d d;               ///< director (director.hpp), unit
+  Eigen::Matrix<double, 3, 2> dd;  ///< d d / d(beta_x, beta_y)
 };
 
 /// Fills `node` from the node's reference position X and its 5 freedoms (u, v, w, beta_x, beta_y).

@@ -12,7 +12,8 @@ FollowerPressure::FollowerPressure(const structure::PlateMesh& mesh,
                                    const Eigen::Matrix<double, n_load_points, 1>& weights)
     : mesh_(mesh), L_(area_coords), w_(weights) {
   for (int k = 0; k < n_load_points; ++k)
-    DEL_REQUIRE(std::abs(L_.row(k).sum() - 1) < 1e-12, "load rule point " << k << ": area coordinates sum to " << L_.row(k).sum());
+    DEL_REQUIRE(std::abs(L_.row(k).sum() - 1) < 1e-12,
+                "load rule point " << k << ": area coordinates sum to " << L_.row(k).sum());
   DEL_REQUIRE(std::abs(w_.sum() - 1) < 1e-12, "load rule weights sum to " << w_.sum() << ", not 1");
 }
 

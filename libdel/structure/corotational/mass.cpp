@@ -12,13 +12,16 @@ structure::SparseMatrix scaled_mass(const structure::PlateMesh& mesh, const stru
                                     const MassScaling& scaling) {
   DEL_REQUIRE(scaling.rotary > 0 && scaling.in_plane > 0 && scaling.in_plane_selective >= 0,
               "mass scaling factors must be positive (rotary " << scaling.rotary << ", in-plane " << scaling.in_plane
-                                                               << ", selective in-plane " << scaling.in_plane_selective << " >= 0)");
+                                                               << ", selective in-plane " << scaling.in_plane_selective
+                                                               << " >= 0)");
   structure::SparseMatrix m = structure::assemble_mass(mesh, material);
   for (int k = 0; k < m.outerSize(); ++k)
     for (structure::SparseMatrix::InnerIterator it(m, k); it; ++it) {
       const int slot = static_cast<int>(it.row() % structure::n_dof_per_node);
-      if (slot >= structure::beta_x) it.valueRef() *= scaling.rotary;
-      else if (slot <= structure::v) it.valueRef() *= scaling.in_plane;
+      if (slot >= structure::beta_x)
+        it.valueRef() *= scaling.rotary;
+      else if (slot <= structure::v)
+        it.valueRef() *= scaling.in_plane;
     }
   if (scaling.in_plane_selective > 0) {
     // dM_e = beta (rho h A / 3) (I - 1 1^T / 3) on u and on v (mass.hpp); same sparsity as M.
@@ -27,7 +30,8 @@ structure::SparseMatrix scaled_mass(const structure::PlateMesh& mesh, const stru
     for (Index t = 0; t < mesh.n_tris(); ++t) {
       structure::Corners xy;
       for (int a = 0; a < 3; ++a) xy.row(a) << mesh.nodes(mesh.tris(t, a), 0), mesh.nodes(mesh.tris(t, a), 1);
-      const double c = scaling.in_plane_selective * material.density * material.thickness * structure::triangle_area(xy) / 3;
+      const double c =
+          scaling.in_plane_selective * material.density * material.thickness * structure::triangle_area(xy) / 3;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
           for (const int slot : {static_cast<int>(structure::u), static_cast<int>(structure::v)})
@@ -68,7 +72,8 @@ double largest_eigenvalue(const structure::SparseMatrix& kr, const structure::Sp
   Eigen::SimplicialLDLT<structure::SparseMatrix> chol(m);
   DEL_CHECK(chol.info() == Eigen::Success, "mass matrix is not positive definite");
   Eigen::VectorXd x = Eigen::VectorXd::Ones(k.rows());
-  for (Index i = 0; i < x.size(); ++i) x(i) += 0.37 * std::sin(1.7 * static_cast<double>(i));  // not orthogonal to the top mode
+  for (Index i = 0; i < x.size(); ++i)
+    x(i) += 0.37 * std::sin(1.7 * static_cast<double>(i));  // not orthogonal to the top mode
   double lambda = 0;
   for (int it = 0; it < 2000; ++it) {
     const Eigen::VectorXd y = chol.solve(k * x);

@@ -9,8 +9,9 @@
 namespace del::corotational {
 
 MassSolver::MassSolver(const structure::SparseMatrix& mass, const structure::DofMap& dofs) : dofs_(dofs) {
-  DEL_REQUIRE(mass.rows() == dofs.n_full() && mass.cols() == dofs.n_full(),
-              "mass matrix is " << mass.rows() << " x " << mass.cols() << ", the plate has " << dofs.n_full() << " freedoms");
+  DEL_REQUIRE(
+      mass.rows() == dofs.n_full() && mass.cols() == dofs.n_full(),
+      "mass matrix is " << mass.rows() << " x " << mass.cols() << ", the plate has " << dofs.n_full() << " freedoms");
   nodal_ = detect_nodal_structure(mass, dofs);
   if (!nodal_) {
     groups_.clear();
@@ -69,7 +70,8 @@ bool MassSolver::detect_nodal_structure(const structure::SparseMatrix& mass, con
       const structure::SparseMatrix diff = bc - s * br;
       double worst = 0;
       for (int k = 0; k < diff.outerSize(); ++k)
-        for (structure::SparseMatrix::InnerIterator it(diff, k); it; ++it) worst = std::max(worst, std::abs(it.value()));
+        for (structure::SparseMatrix::InnerIterator it(diff, k); it; ++it)
+          worst = std::max(worst, std::abs(it.value()));
       if (worst <= 1e-12 * size) {
         ++groups_.back().count;
         groups_.back().inv_scale.push_back(1.0 / s);
@@ -90,7 +92,8 @@ bool MassSolver::detect_nodal_structure(const structure::SparseMatrix& mass, con
     // P Mg P^T = L D L^T with (P x)(perm(k)) = x(k): free node k is unknown perm(k) of the factor.
     const auto& perm = chol.permutationP().indices();
     gr.offset.assign(static_cast<std::size_t>(n), 0);
-    for (Index k = 0; k < n; ++k) gr.offset[static_cast<std::size_t>(perm(k))] = free_offset_[static_cast<std::size_t>(k)];
+    for (Index k = 0; k < n; ++k)
+      gr.offset[static_cast<std::size_t>(perm(k))] = free_offset_[static_cast<std::size_t>(k)];
     const auto& l = chol.matrixL().nestedExpression();
     gr.col_start.assign(1, 0);
     for (int j = 0; j < l.outerSize(); ++j) {
@@ -177,11 +180,21 @@ void MassSolver::solve(const Eigen::VectorXd& f, Eigen::VectorXd& out) const {
             g.col_start.data(), g.row_offset.data(), g.value.data(), g.inv_d.data());
     };
     switch (g.count) {
-      case 1: run(group_solve<1>); break;
-      case 2: run(group_solve<2>); break;
-      case 3: run(group_solve<3>); break;
-      case 4: run(group_solve<4>); break;
-      default: run(group_solve<5>); break;
+      case 1:
+        run(group_solve<1>);
+        break;
+      case 2:
+        run(group_solve<2>);
+        break;
+      case 3:
+        run(group_solve<3>);
+        break;
+      case 4:
+        run(group_solve<4>);
+        break;
+      default:
+        run(group_solve<5>);
+        break;
     }
   }
 }

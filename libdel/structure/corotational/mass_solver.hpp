@@ -52,7 +52,7 @@ class MassSolver {
     std::vector<Index> offset, row_offset;
     std::vector<int> col_start;
     std::vector<double> value, inv_d;
-    std::vector<int> row_start;   // the same entries by rows (row_start, col_offset, row_value = L_ij D_j)
+    std::vector<int> row_start;  // the same entries by rows (row_start, col_offset, row_value = L_ij D_j)
     std::vector<Index> col_offset;
     std::vector<double> row_value;
   };

@@ -38,9 +38,9 @@ std::vector<StaticPoint> static_path(const CorotationalPlate& plate, const Stati
         break;
       }
     }
-    DEL_CHECK(converged, "static path: Newton did not converge at load factor " << lambda << " (residual "
-                                                                                << pt.residual << " after "
-                                                                                << options.max_iterations << " iterations)");
+    DEL_CHECK(converged, "static path: Newton did not converge at load factor "
+                             << lambda << " (residual " << pt.residual << " after " << options.max_iterations
+                             << " iterations)");
     pt.q = q;
     path.push_back(pt);
   }

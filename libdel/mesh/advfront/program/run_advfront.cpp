@@ -53,9 +53,9 @@ void run_import(const AdvfrontOptions& o, const io::Provenance& provenance, cons
   os << "mesh: " << r.mesh.nodes.size() << " nodes, " << r.mesh.tets.size() << " tets, " << r.topology.faces.size()
      << " faces, " << r.topology.edges.size() << " edges, " << r.topology.boundary_faces.size() << " boundary faces; "
      << r.checks.reoriented_cells << " cells re-oriented\n"
-     << "CPU s: read " << r.cpu.read << ", tags " << r.cpu.tags << ", checks " << r.cpu.checks << ", wing " << r.cpu.wing
-     << ", renumber " << r.cpu.renumber << ", topology " << r.cpu.topology << ", quality " << r.cpu.quality << ", write "
-     << t_end - t_write << "; total " << t_end - t_start << "\n"
+     << "CPU s: read " << r.cpu.read << ", tags " << r.cpu.tags << ", checks " << r.cpu.checks << ", wing "
+     << r.cpu.wing << ", renumber " << r.cpu.renumber << ", topology " << r.cpu.topology << ", quality "
+     << r.cpu.quality << ", write " << t_end - t_write << "; total " << t_end - t_start << "\n"
      << format_report(r.quality) << "\nwrote " << o.output << " and " << xdmf;
   log.result(os.str());
 }
@@ -63,7 +63,8 @@ void run_import(const AdvfrontOptions& o, const io::Provenance& provenance, cons
 /// Tunnel and surface modes: the boundary, then mesh_domain.
 void run_mesher(const AdvfrontOptions& o, const io::Provenance& provenance, const Log& log) {
   DEL_REQUIRE(o.tag_rules.empty(), "--tag is an --import option (surface mode renames tags with --tag-map)");
-  DEL_REQUIRE(o.wing.has_value() != o.surface.has_value(), "give either a wing file or --surface FILE, not both or neither");
+  DEL_REQUIRE(o.wing.has_value() != o.surface.has_value(),
+              "give either a wing file or --surface FILE, not both or neither");
   DEL_REQUIRE(!o.growth || *o.growth > 0, "--growth must be positive, got " << *o.growth);
   DEL_REQUIRE(!o.h_max || *o.h_max > 0, "--h-max must be positive, got " << *o.h_max);
   Resolution res = resolution_named(o.resolution);
@@ -118,9 +119,8 @@ void run_mesher(const AdvfrontOptions& o, const io::Provenance& provenance, cons
   write_xdmf(o.output, xdmf, r.mesh, r.topology);
   std::ostringstream os;
   os << "mesh: " << r.mesh.nodes.size() << " nodes, " << r.mesh.tets.size() << " tets, " << r.topology.faces.size()
-     << " faces, " << r.topology.edges.size() << " edges, " << r.topology.boundary_faces.size()
-     << " boundary faces; " << r.seconds_total << " s (front " << r.seconds_front << " s, improvement "
-     << r.seconds_improve << " s)\n"
+     << " faces, " << r.topology.edges.size() << " edges, " << r.topology.boundary_faces.size() << " boundary faces; "
+     << r.seconds_total << " s (front " << r.seconds_front << " s, improvement " << r.seconds_improve << " s)\n"
      << format_report(r.quality) << "\nwrote " << o.output << " and " << xdmf;
   log.result(os.str());
 }
