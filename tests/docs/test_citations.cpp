@@ -1,6 +1,6 @@
 // Every page and path the code, the help texts, the docs and the pipelines cite exists in the
 // repository, and nothing points outside it: no design note of the engineers (they are not
-// shipped), no ../shared, no issue number (the tracker is not shipped either). A user who follows
+// shipped), no folder beside the checkout, no issue number (the tracker is not shipped either). A user who follows
 // a citation must find the page.
 //
 // A citation is a repository path (`docs/x.md`, `libdel/foo/README.md`, `pipelines/x.py`, ...),
