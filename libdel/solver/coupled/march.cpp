@@ -42,8 +42,10 @@ void CoupledRun::advance(double dt) {
 void CoupledRun::report_progress(Progress& progress) const {
   char detail[160];
   const double growth = amplitude_->growth_per_cycle();
-  char g[40] = "";
-  if (growth > 0) std::snprintf(g, sizeof g, ", growth x%.3f/cycle", growth);
+  // The ratio of the last two periods' tip-plunge peaks: a quick look while the run goes on; the
+  // verdict's growth rate is classify's fit of the response (docs/verdict.md).
+  char g[48] = "";
+  if (growth > 0) std::snprintf(g, sizeof g, ", tip peaks x%.3f per cycle", growth);
   std::snprintf(detail, sizeof detail, "%.2f of %.4g cycles, tip amplitude %.3g c%s", sys_->time() / period_,
                 end_time_ / period_, amplitude_->value() / in_.root_chord, g);
   progress.update(sys_->time(), detail);
