@@ -70,17 +70,21 @@ void Progress::write(const std::string& text, bool final) {
   printed_ = true;
 }
 
+bool Progress::due(double done) const {
+  if (log_.quiet() || finished_) return false;
+  if (terminal_)
+    return !printed_ || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= interval_s_;
+  const double pct = total_ > 0 ? 100.0 * done / total_ : 0.0;
+  return pct >= next_mark_ && pct < 100.0;  // the end is finish()'s line
+}
+
 void Progress::update(double done, const std::string& detail) {
-  if (log_.quiet() || finished_) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (terminal_) {
-    if (printed_ && std::chrono::duration<double>(now - last_).count() < interval_s_) return;
-  } else {
+  if (!due(done)) return;
+  if (!terminal_) {
     const double pct = total_ > 0 ? 100.0 * done / total_ : 0.0;
-    if (pct < next_mark_ || pct >= 100.0) return;  // the end is finish()'s line
     next_mark_ = (std::floor(pct / log_percent_) + 1) * log_percent_;
   }
-  last_ = now;
+  last_ = std::chrono::steady_clock::now();
   write(line(done, detail), false);
 }
 

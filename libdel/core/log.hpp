@@ -40,6 +40,9 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
   void update(double done, const std::string& detail = "");
+  /// Whether update(done) would print now: a caller whose detail costs something to build
+  /// (every step of a run) asks first.
+  [[nodiscard]] bool due(double done) const;
   /// Ends the line (on a terminal) or writes the last one, with the total time.
   void finish(const std::string& detail = "");
 

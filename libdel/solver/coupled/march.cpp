@@ -40,6 +40,8 @@ void CoupledRun::advance(double dt) {
 }
 
 void CoupledRun::report_progress(Progress& progress) const {
+  // Called every step: the detail (a scan of the period's amplitudes) only when a line is due.
+  if (!progress.due(sys_->time())) return;
   char detail[160];
   const double growth = amplitude_->growth_per_cycle();
   // The ratio of the last two periods' tip-plunge peaks: a quick look while the run goes on; the
