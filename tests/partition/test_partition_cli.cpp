@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "libdel/core/error.hpp"
 #include "libdel/parallel/partition_file.hpp"
@@ -64,5 +65,48 @@ BOOST_AUTO_TEST_CASE(partition_program_and_lineage) {
   BOOST_TEST(run_program(bin + "/partition " + part + " --parts 2 -o " + d.file("x.h5"), &err) == 3);
   BOOST_TEST(err.find("expected 'del.mesh") != std::string::npos, err);
   BOOST_TEST(run_program(bin + "/partition " + mesh + " --parts 9 -o " + d.file("x.h5"), &err) == 3);
+  BOOST_TEST(!fs::exists(d.file("x.h5")));
+}
+
+// The report writes no partition, and its counts are those of the partition file written for
+// the same slab count; bad lists and option mixes are usage errors (exit 2).
+BOOST_AUTO_TEST_CASE(partition_report_program) {
+  const del::test::TempDir d("part-report");
+  const std::string bin = DEL_BIN_DIR, mesh = d.file("mesh.h5"), json = d.file("report.json");
+  write_mesh(mesh, 0.0);
+  std::string out, err;
+  BOOST_REQUIRE(run_program(bin + "/partition " + mesh + " --report 2,3 --report-json " + json, &err, &out) == 0);
+  BOOST_TEST(out.find("partition report:") != std::string::npos, out);
+  // Nothing written but the report.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d.path())) files += (e.path() != mesh && e.path() != json);
+  BOOST_TEST(files == 0);
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  BOOST_REQUIRE(j["reports"].size() == 2u);
+  BOOST_TEST(j["n_nodes"].get<int>() == 12);
+  BOOST_TEST(j["n_tets"].get<int>() == 10);
+  const std::string part = d.file("part-2x1.h5");
+  BOOST_REQUIRE(run_program(bin + "/partition " + mesh + " --parts 2 -o " + part, &err) == 0);
+  const del::io::InputFile m(mesh, del::io::schema::mesh), pf(part, del::io::schema::partition);
+  const auto p = del::par::read_partition(pf, &m, 2);
+  for (int r = 0; r < 2; ++r) {
+    const auto& s = j["reports"][0]["slabs"][r];
+    const auto& rp = p.ranks[static_cast<std::size_t>(r)];
+    BOOST_TEST(s["owned"].get<int>() == rp.n_owned());
+    BOOST_TEST(s["ghosts"].get<int>() == rp.n_local() - rp.n_owned());
+    BOOST_TEST(s["sent_nodes"].get<std::size_t>() == rp.send.size());
+  }
+  for (const char* bad : {"64:2", "2:8:3", "x", "0", "2,,4"}) {
+    BOOST_TEST(run_program(bin + "/partition " + mesh + " --report " + bad, &err) == 2, bad);
+    BOOST_TEST(err.find("--report") != std::string::npos, err);
+  }
+  BOOST_TEST(run_program(bin + "/partition " + mesh + " --report 2 -o " + d.file("x.h5"), &err) == 2);
+  BOOST_TEST(run_program(bin + "/partition " + mesh + " --report 2 --parts 2", &err) == 2);
+  BOOST_TEST(run_program(bin + "/partition " + mesh, &err) == 2);
+  BOOST_TEST(err.find("--report") != std::string::npos, err);
+  // More slabs than the mesh can make: bad input, and no report left behind.
+  BOOST_TEST(run_program(bin + "/partition " + mesh + " --report 2,9 --report-json " + d.file("r9.json"), &err) == 3);
+  BOOST_TEST(!fs::exists(d.file("r9.json")));
   BOOST_TEST(!fs::exists(d.file("x.h5")));
 }
