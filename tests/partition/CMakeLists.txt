@@ -11,3 +11,5 @@ set_target_properties(bench_halo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 add_executable(bench_rcb bench_rcb.cpp)
 target_link_libraries(bench_rcb PRIVATE del_parallel del_advfront del_io del_warnings)
 set_target_properties(bench_rcb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Makefile.runs' NP / LAUNCH / GHOST rules, checked with make -n (nothing is run).
+del_add_test(makefile_parallel LABEL cli SOURCES test_makefile_parallel.cpp LIBS del_core)
