@@ -54,7 +54,7 @@ for np in 2 4; do
 done
 
 # per_step RUN: the summary line of a delrun coupled run -> "wall_s_per_step cpu_ms_flow cpu_ms_motion ..."
-summary() { grep -h 'delrun coupled: finished' "$1"; }
+summary() { grep -m1 -h 'delrun coupled: finished' "$1"; }  # one line (rank 0's) even if every rank printed
 wall_per_step() { summary "$1" | sed -E 's/.* ([0-9]+) this run, ([0-9.e+-]+) s wall.*/\2 \1/' | awk '{printf "%.4f", $1 / $2}'; }
 cpu_per_step() { summary "$1" | sed -E 's/.*per step CPU ms: flow ([0-9.e+-]+), mesh motion ([0-9.e+-]+), structure ([0-9.e+-]+), coupling ([0-9.e+-]+),.*/\1 \2 \3 \4/'; }
 
@@ -89,9 +89,12 @@ for L in 1 4; do
   $launch 2 "$bin/delrun" "${common[@]}" --partition "$part" -o "$run" > "$run.log" 2>&1
   w2=$(wall_per_step "$run.log")
   read -r flow2 motion2 structure2 coupling2 <<< "$(cpu_per_step "$run.log")"
-  same=$(h5diff -q "$work/run-coupled-np1/history.h5" "$run/history.h5" /series > /dev/null 2>&1 && echo "bit for bit equal" || echo "DIFFERENT")
+  same="bit for bit equal"  # h5diff without a tolerance compares exactly
+  for ds in /series /state/displacement /state/velocity; do
+    h5diff -q "$work/run-coupled-np1/history.h5" "$run/history.h5" "$ds" > /dev/null 2>&1 || same="DIFFERENT in $ds"
+  done
   eff=$(awk -v a="$w1" -v b="$w2" 'BEGIN{printf "%.0f", 100 * a / (2 * b)}')
-  echo "2 ranks, L = $L: wall $w2 s per step (1 rank $w1 s), efficiency $eff %; rank-0 CPU ms flow $flow2, mesh motion $motion2; history /series against 1 rank: $same"
+  echo "2 ranks, L = $L: wall $w2 s per step (1 rank $w1 s), efficiency $eff %; rank-0 CPU ms flow $flow2, mesh motion $motion2; history.h5 (/series, /state) against 1 rank: $same"
   # Wall time per first-bending cycle on 2 ranks: steps per cycle (status.json) times wall per step.
   /usr/bin/python3 - "$run/status.json" "$w2" <<'PY'
 import json, sys
