@@ -5,8 +5,9 @@
 #  2. bench_halo: the measured cost of one halo exchange on 2 ranks (and 4 with --oversubscribe);
 #  3. the serial CPU time per step of delrun (rigid flow and coupled), K steps;
 #  4. the efficiency model at 2 to 64 ranks (pipelines/scaling_model.py);
-#  5. strong scaling of the coupled step, 1 against 2 ranks, L = 1 and L = 4, with the bit-for-bit
-#     comparison of the histories, when this delrun has --partition (skipped, and said so, if not).
+#  5. strong scaling, 1 against 2 ranks, L = 1 and L = 4, of the time-accurate flow and of the
+#     coupled step, with the bit-for-bit comparison of the results, when this delrun has
+#     --partition (skipped, and said so, if not; a mode this delrun refuses on 2 ranks is named).
 # Figures are printed, nothing is asserted. Takes a few minutes on 2 cores.
 # Usage: pipelines/bench_parallel.sh [build-folder] [work-folder]   (env: STEPS=K, default 20;
 #        LAUNCH="mpirun --oversubscribe -n" style prefix: the rank count is appended)
@@ -34,9 +35,9 @@ wing=$work/wing.h5 mesh=$work/mesh-production.h5 modes=$work/modes.h5
 [[ -f $mesh ]] || "$bin/advfront" "$wing" --resolution production -q -o "$mesh" > /dev/null
 
 echo "== 1. partition --report (production mesh)"
-for L in 1 4; do
-  "$bin/partition" "$mesh" --report 2,4:64:x2 --ghost-layers "$L" --report-json "$work/report-L$L.json"
-done
+"$bin/partition" "$mesh" --report 2,4:64:x2 --ghost-layers 1 --report-json "$work/report-L1.json"
+"$bin/partition" "$mesh" --report 2,4:64:x2 --ghost-layers 4 --report-json "$work/report-L4.json"
+"$bin/partition" "$mesh" --report 2,4:64:x2 --ghost-layers 4 --halo-schedule per-stage --report-json "$work/report-L4-stage.json"
 
 echo "== 1b. the next decomposition: recursive coordinate bisection against slabs (one ghost layer)"
 "$bin/bench_rcb" "$mesh"
@@ -73,28 +74,56 @@ rep=$(awk -v a="$structure" -v b="$coupling" 'BEGIN{printf "%.2f", a + b}')
 
 echo "== 4. efficiency model (coupled step: T1 = flow + mesh motion = $t1 ms, replicated structure + coupling = $rep ms)"
 /usr/bin/python3 "$here/scaling_model.py" --report "$work/report-L1.json" --report "$work/report-L4.json" \
+  --report "$work/report-L4-stage.json" \
   --halo "$halo" --t1-ms "$t1" --rep-ms "$rep"
 
-echo "== 5. strong scaling of the coupled step, 1 and 2 ranks"
+echo "== 5. strong scaling, 1 and 2 ranks, L = 1 and L = 4 ($steps steps)"
 if ! "$bin/delrun" --help 2>&1 | grep -q -- '--partition'; then
   echo "skipped: this delrun has no --partition option yet (the parallel delrun); rerun this script once it has"
   exit 0
 fi
+for L in 1 4; do "$bin/partition" "$mesh" --parts 2 --ghost-layers "$L" -q -o "$work/part-2x$L.h5" > /dev/null; done
+# same A B DATASET...: "bit for bit equal" or the first dataset that differs (h5diff without a
+# tolerance compares exactly).
+same() {
+  local a=$1 b=$2 ds
+  shift 2
+  for ds in "$@"; do h5diff -q "$a" "$b" "$ds" > /dev/null 2>&1 || { echo "DIFFERENT in $ds"; return; }; done
+  echo "bit for bit equal"
+}
+# The time-accurate flow about the rigid wing (fixed mesh): wall time of the step loop.
+flow_wall() { grep -m1 -h 'delrun flow (time-accurate)' "$1" | sed -E 's/.*\(([0-9]+) this run, ([0-9.e+-]+) s\).*/\2 \1/' | awk '{printf "%.4f", $1 / $2}'; }
+flow=("$mesh" "$wing" --mach 0.93 --density 0.08 --max-steps "$steps" --no-plot -q)
+rm -rf "$work/flow-np1"
+"$bin/delrun" "${flow[@]}" -o "$work/flow-np1" > "$work/flow-np1.log" 2>&1
+f1=$(flow_wall "$work/flow-np1.log")
+echo "flow, 1 rank: wall $f1 s per step"
+for L in 1 4; do
+  run=$work/flow-np2-L$L
+  rm -rf "$run"
+  if $launch 2 "$bin/delrun" "${flow[@]}" --partition "$work/part-2x$L.h5" -o "$run" > "$run.log" 2>&1; then
+    f2=$(flow_wall "$run.log")
+    echo "flow, 2 ranks, L = $L: wall $f2 s per step, efficiency $(awk -v a="$f1" -v b="$f2" 'BEGIN{printf "%.0f", 100 * a / (2 * b)}') %;" \
+      "history /series against 1 rank: $(same "$work/flow-np1/history.h5" "$run/history.h5" /series)," \
+      "flow.h5 /flow/W: $(same "$work/flow-np1/flow.h5" "$run/flow.h5" /flow/W)"
+  else
+    echo "flow, 2 ranks, L = $L: failed (exit $?): $(grep -m1 -i 'error\|refuse\|not' "$run.log")"
+  fi
+done
+# The coupled step (the production case).
 w1=$(wall_per_step "$work/run-coupled-np1.log")
 for L in 1 4; do
-  part=$work/part-2x$L.h5
-  "$bin/partition" "$mesh" --parts 2 --ghost-layers "$L" -q -o "$part" > /dev/null
   run=$work/run-coupled-np2-L$L
   rm -rf "$run"
-  $launch 2 "$bin/delrun" "${common[@]}" --partition "$part" -o "$run" > "$run.log" 2>&1
+  if ! $launch 2 "$bin/delrun" "${common[@]}" --partition "$work/part-2x$L.h5" -o "$run" > "$run.log" 2>&1; then
+    echo "coupled, 2 ranks, L = $L: not run by this delrun: $(grep -m1 -v '^$' "$run.log")"
+    continue
+  fi
   w2=$(wall_per_step "$run.log")
   read -r flow2 motion2 structure2 coupling2 <<< "$(cpu_per_step "$run.log")"
-  same="bit for bit equal"  # h5diff without a tolerance compares exactly
-  for ds in /series /state/displacement /state/velocity; do
-    h5diff -q "$work/run-coupled-np1/history.h5" "$run/history.h5" "$ds" > /dev/null 2>&1 || same="DIFFERENT in $ds"
-  done
   eff=$(awk -v a="$w1" -v b="$w2" 'BEGIN{printf "%.0f", 100 * a / (2 * b)}')
-  echo "2 ranks, L = $L: wall $w2 s per step (1 rank $w1 s), efficiency $eff %; rank-0 CPU ms flow $flow2, mesh motion $motion2; history.h5 (/series, /state) against 1 rank: $same"
+  echo "coupled, 2 ranks, L = $L: wall $w2 s per step (1 rank $w1 s), efficiency $eff %; rank-0 CPU ms flow $flow2," \
+    "mesh motion $motion2; history.h5 against 1 rank: $(same "$work/run-coupled-np1/history.h5" "$run/history.h5" /series /state/displacement /state/velocity)"
   # Wall time per first-bending cycle on 2 ranks: steps per cycle (status.json) times wall per step.
   /usr/bin/python3 - "$run/status.json" "$w2" <<'PY'
 import json, sys

@@ -6,7 +6,8 @@
 T1: the serial step's CPU time that divides over ranks (flow and mesh motion); T_rep: the part
 every rank repeats (the replicated structure and the load sum); w(N): the busiest rank's cells
 over its fair share (partition --report "work": ghost-cell work plus imbalance), so that
-T1/N * (w - 1) is T_ghost_work(N); T_halo(N): the exchanges of a step (the report's schedule)
+T1/N * (w - 1) is T_ghost_work(N) (with per-use exchanges the ghosts are not computed and w is the
+slabs' overlap of cells and imbalance only); T_halo(N): the exchanges of a step (the report's schedule)
 each costing the exchange measured on 2 ranks (bench_halo) scaled by the busiest rank's bytes,
 plus a latency per extra neighbour. No overlap of exchanges and work is assumed (the bound
 with full overlap is 1 / w(N), also printed).
@@ -43,14 +44,16 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", default=[2, 4, 8, 16, 32, 64])
     a = ap.parse_args()
     halo = load_halo(a.halo)
-    print("| L | N | work w(N) | neighbours (max) | KiB/exchange (max rank) | exchanges/step | T1/N ms | ghost work ms | halo ms | E(N) | E bound 1/w |")
+    print("| L, exchanges | N | work w(N) | neighbours (max) | KiB/exchange (max rank) | exchanges/step | T1/N ms | ghost work ms | halo ms | E(N) | E bound 1/w |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for path in a.report:
         d = json.load(open(path))
         reps = {r["n_parts"]: r for r in d["reports"]}
         if not reps:
             continue
-        layers = next(iter(reps.values()))["ghost_layers"]
+        first = next(iter(reps.values()))
+        layers = first["ghost_layers"]
+        label = f"{layers} {first['schedule'].get('mode', '')}".strip()
         ref = halo.get((2, layers))
         if ref is None:
             sys.exit(f"scaling_model: no 2-rank bench_halo line for L = {layers} in {a.halo}")
@@ -70,7 +73,7 @@ def main():
             t_n = a.t1_ms / n
             ghost = t_n * (w - 1.0)
             e = t_n / (t_n * w + a.rep_ms + t_halo)
-            print(f"| {layers} | {n} | {w:.2f} | {nb} | {40.0 * sent / 1024:.0f} | {sched['state_per_step']}"
+            print(f"| {label} | {n} | {w:.2f} | {nb} | {40.0 * sent / 1024:.0f} | {sched['state_per_step']}"
                   f"{' + ' + str(sched['scalar_per_step']) + ' scalar' if sched['scalar_per_step'] else ''} | "
                   f"{t_n:.2f} | {ghost:.2f} | {t_halo:.2f} | {100 * e:.0f} % | {100 / w:.0f} % |")
 

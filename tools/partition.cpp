@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
                       "  partition mesh.h5 --parts 4 --ghost-layers 1 -o part-4x1.h5\n"
                       "  partition mesh.h5 --parts 2 --ghost-layers 4 -o part-2x4.h5\n"
                       "  partition mesh.h5 --report 4:64:x2                  # 4, 8, 16, 32, 64 slabs, L = 1\n"
-                      "  partition mesh.h5 --report 2:8,16,32 --ghost-layers 4 --report-json r.json --per-slab");
-  std::string mesh_path, out_path, report_spec, json_path;
+                      "  partition mesh.h5 --report 2:8,16,32 --ghost-layers 4 --report-json r.json --per-slab\n"
+                      "  partition mesh.h5 --report 2,4 --ghost-layers 4 --halo-schedule per-stage");
+  std::string mesh_path, out_path, report_spec, json_path, schedule_name = "per-use";
   int parts = 1, layers = 1, sweeps = 3;
   bool per_slab = false, rigid = false;
   auto& app = tool.app();
@@ -85,6 +86,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 50))
       ->needs(report_opt);
+  app.add_option("--halo-schedule", schedule_name,
+                 "With --report: when ghosts are refreshed: per-use (before every use of neighbour data, as the "
+                 "flow solver does) or per-stage (L >= 2: once per stage, the stencil's reach computed on the ghosts)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"per-use", "per-stage"}))
+      ->needs(report_opt);
   app.add_flag("--rigid", rigid, "With --report: count the exchanges of a fixed-mesh (rigid-wing) step")
       ->needs(report_opt);
   report_opt->excludes(out_opt)->excludes(parts_opt);
@@ -96,9 +103,16 @@ int main(int argc, char** argv) {
     const del::io::InputFile mesh(mesh_path, del::io::schema::mesh);
     const auto m = del::advfront::read_mesh(mesh, del::advfront::MeshParts::volume);
     if (!report_spec.empty()) {
-      const auto schedule = del::par::halo_schedule(layers, sweeps, !rigid);
+      const auto mode = schedule_name == "per-stage" ? del::par::HaloMode::per_stage : del::par::HaloMode::per_use;
+      if (mode == del::par::HaloMode::per_stage && layers < 2)
+        DEL_FAIL(usage,
+                 "partition: --halo-schedule per-stage needs --ghost-layers 2 or more (the dissipation reaches "
+                 "two edges), got "
+                     << layers);
+      const auto schedule = del::par::halo_schedule(layers, sweeps, !rigid, mode);
       ctx.log.result("partition report: " + mesh_path + ", " + std::to_string(m.nodes.rows()) + " nodes, " +
-                     std::to_string(m.tets.rows()) + " tets, L = " + std::to_string(layers) + " ghost layer(s)");
+                     std::to_string(m.tets.rows()) + " tets, L = " + std::to_string(layers) + " ghost layer(s), " +
+                     schedule_name + " exchanges");
       ctx.log.result("halo per step: " + schedule.describe());
       ctx.log.result(
           " slabs |    owned min/mean/max     |  ghosts min/mean/max   | ghost share min/mean/max | work  | msgs | "

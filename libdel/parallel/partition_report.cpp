@@ -9,7 +9,9 @@
 
 namespace del::par {
 
-HaloSchedule halo_schedule(int ghost_layers, int mass_sweeps, bool moving) {
+const char* to_string(HaloMode mode) { return mode == HaloMode::per_use ? "per-use" : "per-stage"; }
+
+HaloSchedule halo_schedule(int ghost_layers, int mass_sweeps, bool moving, HaloMode mode) {
   DEL_REQUIRE(ghost_layers >= 1 && ghost_layers <= 4,
               "halo schedule: ghost layers must be 1 to 4, got " << ghost_layers);
   DEL_REQUIRE(mass_sweeps >= 0 && mass_sweeps <= 50, "halo schedule: mass sweeps must be 0 to 50, got " << mass_sweeps);
@@ -17,7 +19,8 @@ HaloSchedule halo_schedule(int ghost_layers, int mass_sweeps, bool moving) {
   s.ghost_layers = ghost_layers;
   s.mass_sweeps = mass_sweeps;
   s.moving = moving;
-  if (ghost_layers == 1) {
+  s.mode = mode;
+  if (mode == HaloMode::per_use) {
     // flow_solver.cpp: update_primitives (state) in every stage_residual, the Laplacian and the
     // sensor in stages 1-2, the correction dW before every sweep of solve_mass_and_update; once a
     // step the state in stable_time_step and, on a moving mesh, in begin_step.
@@ -27,6 +30,8 @@ HaloSchedule halo_schedule(int ghost_layers, int mass_sweeps, bool moving) {
     s.state_step_start = 1 + (moving ? 1 : 0);
     return s;
   }
+  DEL_REQUIRE(ghost_layers >= 2, "halo schedule: exchanges once per stage need at least 2 ghost layers, got "
+                                     << ghost_layers << " (the dissipation reaches two edges)");
   // Once per stage: the state over all L layers (shared at step start by the time step and the
   // start mass product). The dissipation reaches two edges, so the residual is right on layers
   // 0..L-2; each Jacobi sweep reads its neighbours, so it needs the correction right one layer
@@ -44,8 +49,9 @@ std::string HaloSchedule::describe() const {
   std::ostringstream os;
   os << state_per_step() << " exchanges of the 5-component state per " << (moving ? "moving-mesh" : "fixed-mesh")
      << " step";
-  if (ghost_layers == 1) {
-    os << " (stages 1-2: " << state_stage12 << " each = state, Laplacian, " << mass_sweeps
+  if (mode == HaloMode::per_use) {
+    os << " (before every use of neighbour data, all " << ghost_layers
+       << " layer(s) each time; stages 1-2: " << state_stage12 << " each = state, Laplacian, " << mass_sweeps
        << " corrections; stages 3-5: " << state_stage345 << " each = state, " << mass_sweeps << " corrections; "
        << state_step_start << " at the step start: time step" << (moving ? ", start mass product" : "") << ") and "
        << scalar_per_step() << " of the 1-component pressure sensor (stages 1-2)";
@@ -100,9 +106,9 @@ PartitionReport report_partition(const Partition& p, Index n_tets, const HaloSch
     s.owned = rp.n_owned();
     s.ghosts = rp.n_local() - rp.n_owned();
     s.ghost_share = s.owned > 0 ? static_cast<double>(s.ghosts) / static_cast<double>(s.owned) : 0.0;
-    if (p.ghost_layers >= 2) {
+    if (schedule.mode == HaloMode::per_stage) {
       s.tets_computed = static_cast<Index>(rp.tet_global.size());
-    } else {  // the fluid contract with one layer: the tets with an owned node (local_mesh.hpp)
+    } else {  // the fluid contract: the tets with an owned node (local_mesh.hpp, touching_owned)
       for (std::size_t t = 0; t < rp.tet_global.size(); ++t) {
         bool touches = false;
         for (int a = 0; a < 4; ++a) touches = touches || rp.tets[4 * t + static_cast<std::size_t>(a)] < rp.n_owned();
@@ -206,7 +212,8 @@ std::string report_json(const std::vector<PartitionReport>& reports, const std::
                      {"bytes_total", 8 * r.state_doubles_total()},
                      {"bytes_max_rank", 8 * r.state_doubles_max()}}},
                    {"schedule",
-                    {{"mass_sweeps", h.mass_sweeps},
+                    {{"mode", to_string(h.mode)},
+                     {"mass_sweeps", h.mass_sweeps},
                      {"moving_mesh", h.moving},
                      {"state_per_stage_1_2", h.state_stage12},
                      {"state_per_stage_3_5", h.state_stage345},

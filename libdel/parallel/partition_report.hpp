@@ -11,10 +11,17 @@
 
 namespace del::par {
 
+/// When the ghosts are refreshed. `per_use`: before every use of neighbour data, whatever L (what
+/// libdel/fluid/flow_solver.cpp does; the ghost layers beyond the first then only widen the
+/// messages). `per_stage` (L >= 2): the state once per stage over all L layers, the stencil's reach
+/// computed on the ghost layers (the design of docs/architecture.md, "Parallel design").
+enum class HaloMode { per_use, per_stage };
+
 /// Halo exchanges of one explicit time-accurate step (five Runge-Kutta stages, dissipation in
 /// stages 1 and 2, `mass_sweeps` Jacobi sweeps of the consistent mass in every stage).
 struct HaloSchedule {
   int ghost_layers = 1, mass_sweeps = 3;
+  HaloMode mode = HaloMode::per_use;
   bool moving = true;        ///< a moving-mesh (coupled) step; false for the rigid wing
   int state_stage12 = 0;     ///< 5-component exchanges in each of stages 1 and 2
   int state_stage345 = 0;    ///< 5-component exchanges in each of stages 3, 4 and 5
@@ -26,15 +33,14 @@ struct HaloSchedule {
   [[nodiscard]] std::string describe() const;
 };
 
-/// The exchanges of a step with `ghost_layers` layers. L = 1 refreshes the ghosts before every
-/// use of neighbour data, as the flow solver does today: per stage the state before the residual
-/// and the correction before each Jacobi sweep, in stages 1-2 also the undivided Laplacian (5
-/// components) and the pressure sensor (1) before the dissipation's second pass, per step the
-/// state before the time-step edge loop and (moving mesh) before the start mass product. L >= 2
-/// exchanges the state once per stage over every layer and computes the stencil's reach on the
-/// ghosts: the residual is then right on layers 0..L-2 and each sweep loses one more layer, so the
+/// The exchanges of a step with `ghost_layers` layers. `per_use` (as the flow solver does today):
+/// per stage the state before the residual and the correction before each Jacobi sweep, in stages
+/// 1-2 also the undivided Laplacian (5 components) and the pressure sensor (1) before the
+/// dissipation's second pass, per step the state before the time-step edge loop and (moving mesh)
+/// before the start mass product. `per_stage` (L >= 2, refused for L = 1): the state once per stage;
+/// the residual is then right on layers 0..L-2 and each sweep loses one more layer, so the
 /// correction is exchanged again only when a sweep would read a layer no longer right.
-HaloSchedule halo_schedule(int ghost_layers, int mass_sweeps, bool moving);
+HaloSchedule halo_schedule(int ghost_layers, int mass_sweeps, bool moving, HaloMode mode = HaloMode::per_use);
 
 /// One slab of a partition.
 struct SlabReport {
@@ -70,6 +76,9 @@ struct PartitionReport {
 
 /// The report of partition `p` of a mesh with `n_tets` tets under `schedule`.
 PartitionReport report_partition(const Partition& p, Index n_tets, const HaloSchedule& schedule);
+
+/// "per-use" / "per-stage".
+const char* to_string(HaloMode mode);
 
 /// Slab counts from a list such as "4,8,16", "2:64" (every count from 2 to 64) or "4:64:x2"
 /// (4, 8, ..., 64), in ascending order without repeats; each count in [1, max_parts]. Refuses

@@ -101,6 +101,8 @@ BOOST_AUTO_TEST_CASE(partition_report_program) {
     BOOST_TEST(run_program(bin + "/partition " + mesh + " --report " + bad, &err) == 2, bad);
     BOOST_TEST(err.find("--report") != std::string::npos, err);
   }
+  BOOST_TEST(run_program(bin + "/partition " + mesh + " --report 2 --halo-schedule per-stage", &err) == 2);
+  BOOST_TEST(err.find("--ghost-layers 2 or more") != std::string::npos, err);
   BOOST_TEST(run_program(bin + "/partition " + mesh + " --report 2 -o " + d.file("x.h5"), &err) == 2);
   BOOST_TEST(run_program(bin + "/partition " + mesh + " --report 2 --parts 2", &err) == 2);
   BOOST_TEST(run_program(bin + "/partition " + mesh, &err) == 2);

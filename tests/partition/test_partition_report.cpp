@@ -32,8 +32,9 @@ BOOST_AUTO_TEST_CASE(report_counts_are_the_partitions_own) {
   Points3 x;
   Tets t;
   box(4, 16, 4, x, t);
-  for (int layers : {1, 4}) {
-    const auto s = par::halo_schedule(layers, 3, true);
+  for (auto [layers, mode] : {std::pair{1, par::HaloMode::per_use}, std::pair{4, par::HaloMode::per_use},
+                              std::pair{4, par::HaloMode::per_stage}}) {
+    const auto s = par::halo_schedule(layers, 3, true, mode);
     for (int parts : {2, 3, 4}) {
       const auto p = par::partition_slabs(x, t, parts, layers);
       const auto r = par::report_partition(p, static_cast<Index>(t.rows()), s);
@@ -47,9 +48,10 @@ BOOST_AUTO_TEST_CASE(report_counts_are_the_partitions_own) {
         BOOST_TEST(sl.ghost_share == double(sl.ghosts) / double(sl.owned));
         BOOST_TEST(sl.sent_nodes == static_cast<Index>(rp.send.size()));
         BOOST_TEST(sl.neighbours == static_cast<int>(rp.neighbours.size()));
-        // Cells computed: L = 1 the tets with an owned node, counted here from the global mesh.
+        // Cells computed: per use, the tets with an owned node, counted here from the global mesh;
+        // per stage, every tet of the part.
         Index expect = 0;
-        if (layers == 1) {
+        if (mode == par::HaloMode::per_use) {
           for (Eigen::Index e = 0; e < t.rows(); ++e) {
             bool touches = false;
             for (int a = 0; a < 4; ++a) touches = touches || p.owner[static_cast<std::size_t>(t(e, a))] == k;
@@ -111,16 +113,21 @@ BOOST_AUTO_TEST_CASE(halo_schedule_counts_the_solvers_exchanges) {
   BOOST_TEST(a.scalar_per_step() == 2);
   BOOST_TEST(par::halo_schedule(1, 3, false).state_per_step() == 23);
   BOOST_TEST(par::halo_schedule(1, 0, true).state_per_step() == 2 * 2 + 3 + 2);
-  // L = 4: the residual is right on layers 0..2, sweeps 1 and 2 use layers 1 and 0, sweep 3 needs
-  // the correction again: 2 per stage. Two sweeps or the lumped mass: once per stage.
-  BOOST_TEST(par::halo_schedule(4, 3, true).state_per_step() == 10);
-  BOOST_TEST(par::halo_schedule(4, 2, true).state_per_step() == 5);
-  BOOST_TEST(par::halo_schedule(4, 0, true).state_per_step() == 5);
-  BOOST_TEST(par::halo_schedule(4, 3, true).scalar_per_step() == 0);
+  // Per use, more layers change the messages, not their count.
+  BOOST_TEST(par::halo_schedule(4, 3, true).state_per_step() == 24);
+  BOOST_TEST(par::halo_schedule(4, 3, true).scalar_per_step() == 2);
+  // Per stage, L = 4: the residual is right on layers 0..2, sweeps 1 and 2 use layers 1 and 0,
+  // sweep 3 needs the correction again: 2 per stage. Two sweeps or the lumped mass: once.
+  const auto per_stage = par::HaloMode::per_stage;
+  BOOST_TEST(par::halo_schedule(4, 3, true, per_stage).state_per_step() == 10);
+  BOOST_TEST(par::halo_schedule(4, 2, true, per_stage).state_per_step() == 5);
+  BOOST_TEST(par::halo_schedule(4, 0, true, per_stage).state_per_step() == 5);
+  BOOST_TEST(par::halo_schedule(4, 3, true, per_stage).scalar_per_step() == 0);
   // L = 2: the residual is right on the owned nodes only; sweep 1 needs the correction, which is
   // then right on layers 0..1, so sweep 2 does not and sweep 3 does: 3 per stage.
-  BOOST_TEST(par::halo_schedule(2, 3, true).state_per_step() == 5 * 3);
+  BOOST_TEST(par::halo_schedule(2, 3, true, per_stage).state_per_step() == 5 * 3);
   BOOST_CHECK_THROW(par::halo_schedule(5, 3, true), Error);
+  BOOST_CHECK_THROW(par::halo_schedule(1, 3, true, per_stage), Error);  // the dissipation reaches two edges
 }
 
 BOOST_AUTO_TEST_CASE(slab_count_lists) {
