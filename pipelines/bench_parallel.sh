@@ -78,7 +78,8 @@ echo "== 4. efficiency model (coupled step: T1 = flow + mesh motion = $t1 ms, re
   --halo "$halo" --t1-ms "$t1" --rep-ms "$rep"
 
 echo "== 5. strong scaling, 1 and 2 ranks, L = 1 and L = 4 ($steps steps)"
-if ! "$bin/delrun" --help 2>&1 | grep -q -- '--partition'; then
+help=$("$bin/delrun" --help 2>&1 || true)  # (not piped into grep -q: under pipefail its early exit fails the pipe)
+if [[ $help != *--partition* ]]; then
   echo "skipped: this delrun has no --partition option yet (the parallel delrun); rerun this script once it has"
   exit 0
 fi
