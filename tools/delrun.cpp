@@ -16,7 +16,12 @@
 //   delrun mesh.h5 wing.h5 --restart runs/M0.93-steady/flow.h5 --duration 0.1 --mach 0.93 --density 0.08 -o runs/M0.93-t/
 //   delrun --structure-only wing.h5 modes.h5 -o runs/fx35-free/
 //   delrun --structure-only wing.h5 modes.h5 -o runs/fx35-1T/ --kick-mode 1T --kick-velocity 0.5 --cycles 20
+#include <cstdio>
 #include <filesystem>
+#include <string>
+
+#include "libdel/core/error.hpp"
+#include "libdel/parallel/world.hpp"
 
 #include "libdel/solver/delrun/delrun.hpp"
 #include "tools/common/cli.hpp"
@@ -40,6 +45,8 @@ void draw_plots(const del::cli::DelrunCommandLine& cl, const del::delrun::Delrun
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under an MPI launcher every rank runs this program; rank 0 writes the run folder and prints.
+  del::par::World world(argc, argv);
   del::cli::Tool tool(
       "delrun",
       "Time-marching run of the DEL method, into a run folder. The inputs choose the mode.\n"
@@ -74,7 +81,28 @@ int main(int argc, char** argv) {
       "  delrun --structure-only wing.h5 modes.h5 -o runs/tip/ --tip-load 20 --duration 0.5 --plot");
   del::cli::DelrunCommandLine cl;
   del::cli::add_delrun_options(tool.app(), cl);
+  cl.run.flow.world = &world;
+  if (!world.root()) {
+    tool.quiet_always();
+    if (!std::freopen("/dev/null", "w", stdout)) return static_cast<int>(del::Exit::compute);
+  }
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
-    draw_plots(cl, del::delrun::run_delrun(cl.run, ctx.provenance, ctx.log), ctx.log);
+    try {
+      const auto result = del::delrun::run_delrun(cl.run, ctx.provenance, ctx.log);
+      if (world.root()) draw_plots(cl, result, ctx.log);
+    } catch (const del::Error& e) {
+      // Bad input is found by every rank alike before the run starts: each exits with it. Any
+      // other failure may be one rank's alone while the others wait for it in an exchange:
+      // print it, then stop every rank (exit 1 from the launcher), never a hang.
+      if (world.size() == 1 || e.code() == del::Exit::bad_input || e.code() == del::Exit::usage) throw;
+      ctx.log.error("rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ": " + e.what() +
+                    " (stopping every rank)");
+      world.abort(static_cast<int>(e.code() == del::Exit::stopped ? del::Exit::stopped : del::Exit::compute));
+    } catch (const std::exception& e) {
+      if (world.size() == 1) throw;
+      ctx.log.error("rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ": " + e.what() +
+                    " (stopping every rank)");
+      world.abort(static_cast<int>(del::Exit::compute));
+    }
   });
 }

@@ -85,9 +85,11 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
     // than a data-dependent branch.
     const Index* te = &topo.tet_edge(c, 0);
     auto add_edge = [&](int p, int la, int lb) {
-      // eta for edge (low -> high): V/4 (grad phi_high - grad phi_low) = (g_high - g_low) / 24.
-      const double s = static_cast<double>(2 * static_cast<int>(v[la] < v[lb]) - 1) * (1.0 / 24.0);
-      double* eq = ep + 3 * te[p];
+      // eta for the edge oriented from -> to: V/4 (grad phi_to - grad phi_from) = (g_to - g_from) / 24
+      // (the orientation is the topology's, by global node number, so a rank's sign is the serial one).
+      const Index e = te[p];
+      const double s = static_cast<double>(2 * static_cast<int>(topo.edge(e, 0) == v[la]) - 1) * (1.0 / 24.0);
+      double* eq = ep + 3 * e;
       eq[0] += s * (g[lb][0] - g[la][0]);
       eq[1] += s * (g[lb][1] - g[la][1]);
       eq[2] += s * (g[lb][2] - g[la][2]);

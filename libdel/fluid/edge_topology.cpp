@@ -42,14 +42,22 @@ const BoundaryGroup* EdgeTopology::find(BoundaryKind kind) const {
   return nullptr;
 }
 
-EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const BoundaryFaces& faces) {
+EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const BoundaryFaces& faces,
+                                 const LocalNumbering& numbering) {
   EdgeTopology t;
   t.n_nodes = static_cast<Index>(x.rows());
-  t.n_owned = t.n_nodes;
+  t.n_owned = numbering.n_owned < 0 ? t.n_nodes : numbering.n_owned;
   const Index n_t = static_cast<Index>(tets.rows());
   DEL_REQUIRE(n_t > 0, "the mesh has no tetrahedra");
   DEL_REQUIRE(faces.tri.rows() == static_cast<Eigen::Index>(faces.tag.size()),
               "boundary faces: " << faces.tri.rows() << " triangles but " << faces.tag.size() << " tags");
+  DEL_REQUIRE(t.n_owned <= t.n_nodes, "local mesh: " << t.n_owned << " owned nodes of " << t.n_nodes);
+  DEL_REQUIRE(numbering.node_global.empty() || numbering.node_global.size() == static_cast<std::size_t>(t.n_nodes),
+              "local mesh: " << numbering.node_global.size() << " global node numbers for " << t.n_nodes << " nodes");
+  DEL_REQUIRE(
+      numbering.face_global.empty() || numbering.face_global.size() == faces.tag.size(),
+      "local mesh: " << numbering.face_global.size() << " global face numbers for " << faces.tag.size() << " faces");
+  t.node_global.assign(numbering.node_global.begin(), numbering.node_global.end());
 
   // Cells, positively oriented (swap two nodes of a negative one).
   t.tet = tets;
@@ -62,22 +70,36 @@ EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const Bound
     if (o < 0.0) std::swap(t.tet(c, 2), t.tet(c, 3));
   }
 
-  // Unique edges, sorted by (low node, high node).
-  std::vector<std::uint64_t> keys;
-  keys.reserve(static_cast<std::size_t>(n_t) * 6);
+  // Unique edges, sorted by the (low, high) global numbers of their ends and oriented low ->
+  // high in global numbers: a rank's edges come in the serial order and orientation.
+  auto key_of = [&](Index a, Index b) { return edge_key(t.global(a), t.global(b)); };
+  struct KeyedEdge {
+    std::uint64_t key;
+    Index from, to;  // local nodes, from = the lower global number
+  };
+  std::vector<KeyedEdge> keyed;
+  keyed.reserve(static_cast<std::size_t>(n_t) * 6);
   for (Index c = 0; c < n_t; ++c)
-    for (const auto& pr : tet_edge_pair) keys.push_back(edge_key(t.tet(c, pr[0]), t.tet(c, pr[1])));
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  t.edge.resize(static_cast<Eigen::Index>(keys.size()), 2);
-  for (std::size_t e = 0; e < keys.size(); ++e) {
-    t.edge(static_cast<Eigen::Index>(e), 0) = static_cast<Index>(keys[e] >> 32);
-    t.edge(static_cast<Eigen::Index>(e), 1) = static_cast<Index>(keys[e] & 0xffffffffu);
+    for (const auto& pr : tet_edge_pair) {
+      Index a = t.tet(c, pr[0]), b = t.tet(c, pr[1]);
+      if (t.global(b) < t.global(a)) std::swap(a, b);
+      keyed.push_back({key_of(a, b), a, b});
+    }
+  std::sort(keyed.begin(), keyed.end(), [](const KeyedEdge& p, const KeyedEdge& q) { return p.key < q.key; });
+  keyed.erase(
+      std::unique(keyed.begin(), keyed.end(), [](const KeyedEdge& p, const KeyedEdge& q) { return p.key == q.key; }),
+      keyed.end());
+  std::vector<std::uint64_t> keys(keyed.size());
+  t.edge.resize(static_cast<Eigen::Index>(keyed.size()), 2);
+  for (std::size_t e = 0; e < keyed.size(); ++e) {
+    keys[e] = keyed[e].key;
+    t.edge(static_cast<Eigen::Index>(e), 0) = keyed[e].from;
+    t.edge(static_cast<Eigen::Index>(e), 1) = keyed[e].to;
   }
   t.tet_edge.resize(n_t, 6);
   for (Index c = 0; c < n_t; ++c)
     for (int j = 0; j < 6; ++j) {
-      const auto k = edge_key(t.tet(c, tet_edge_pair[j][0]), t.tet(c, tet_edge_pair[j][1]));
+      const auto k = key_of(t.tet(c, tet_edge_pair[j][0]), t.tet(c, tet_edge_pair[j][1]));
       t.tet_edge(c, j) = static_cast<Index>(std::lower_bound(keys.begin(), keys.end(), k) - keys.begin());
     }
 
@@ -120,7 +142,19 @@ EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const Bound
     BoundaryGroup g;
     g.kind = static_cast<BoundaryKind>(k);
     g.face.resize(static_cast<Eigen::Index>(list.size()), 3);
-    for (std::size_t i = 0; i < list.size(); ++i) g.face.row(static_cast<Eigen::Index>(i)) = oriented.row(list[i]);
+    g.face_global.resize(list.size());
+    g.face_counted.resize(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const Index f = list[i];
+      g.face.row(static_cast<Eigen::Index>(i)) = oriented.row(f);
+      g.face_global[i] = numbering.face_global.empty() ? f : numbering.face_global[static_cast<std::size_t>(f)];
+      // Counted by the rank owning the face's lowest-numbered node (a local face touches an owned
+      // node, so that rank holds it): each face enters a global sum exactly once.
+      Index low = oriented(f, 0);
+      for (int j = 1; j < 3; ++j)
+        if (t.global(oriented(f, j)) < t.global(low)) low = oriented(f, j);
+      g.face_counted[i] = static_cast<char>(low < t.n_owned);
+    }
     g.node.assign(g.face.data(), g.face.data() + g.face.size());
     std::sort(g.node.begin(), g.node.end());
     g.node.erase(std::unique(g.node.begin(), g.node.end()), g.node.end());

@@ -1,9 +1,12 @@
 #pragma once
 // Mesh connectivity in the form the edge-based solver loops over, built once per mesh:
-// the unique edges (i < k, sorted by i then k so an edge sweep walks the node arrays forward),
+// the unique edges (sorted by their end nodes' global numbers, low then high, and oriented from the
+// lower global number to the higher: on a rank's local mesh the same order and orientation as in
+// the serial mesh, so every owned node sums the same terms in the same order, bit for bit),
 // the six edges of every tetrahedron (to rebuild edge coefficients when nodes move), and the
 // boundary faces oriented outward and grouped by boundary kind.
 #include <map>
+#include <span>
 #include <vector>
 
 #include "libdel/core/arrays.hpp"
@@ -29,9 +32,20 @@ struct BoundaryFaces {
 /// Faces of one boundary kind, and the nodes they touch.
 struct BoundaryGroup {
   BoundaryKind kind = BoundaryKind::slip_wall;
-  Tris face;                ///< n x 3 global nodes, ordered so the right-hand normal points out
-  Tris face_local;          ///< the same faces as indices into `node`
-  std::vector<Index> node;  ///< unique nodes of these faces, ascending
+  Tris face;                       ///< n x 3 global nodes, ordered so the right-hand normal points out
+  Tris face_local;                 ///< the same faces as indices into `node`
+  std::vector<Index> node;         ///< unique nodes of these faces, ascending
+  std::vector<Index> face_global;  ///< global index of each face (serial: its row in BoundaryFaces)
+  std::vector<char> face_counted;  ///< 1 where this rank counts the face in global sums (its
+                                   ///< lowest-numbered node is owned here): each face on one rank
+};
+
+/// How a rank's local mesh is numbered (libdel/parallel): owned nodes first, and the global
+/// number of every local node and face. Empty spans: the serial mesh (identity numbering).
+struct LocalNumbering {
+  Index n_owned = -1;                  ///< -1: every node owned
+  std::span<const Index> node_global;  ///< n_nodes global numbers, or empty (identity)
+  std::span<const Index> face_global;  ///< per BoundaryFaces row, or empty (identity)
 };
 
 struct EdgeTopology {
@@ -39,11 +53,16 @@ struct EdgeTopology {
   /// Nodes 0..n_owned-1 are owned by this rank, the rest are ghosts (docs/architecture.md: owned
   /// first, ghosts appended). Serial: n_owned = n_nodes. Norms and reductions count owned only.
   Index n_owned = 0;
-  IndexRows<2> edge;                 ///< n_e x 2, edge(e,0) < edge(e,1), sorted
+  /// Global number of every local node (empty in serial: the identity).
+  std::vector<Index> node_global;
+  IndexRows<2> edge;                 ///< n_e x 2, global(edge(e,0)) < global(edge(e,1)), sorted by them
   Tets tet;                          ///< n_t x 4 cells (positively oriented: det[x1-x0,x2-x0,x3-x0] > 0)
   IndexRows<6> tet_edge;             ///< edges of local pairs (0,1),(0,2),(0,3),(1,2),(1,3),(2,3)
   std::vector<BoundaryGroup> group;  ///< one per kind present, in BoundaryKind order
 
+  [[nodiscard]] Index global(Index i) const {
+    return node_global.empty() ? i : node_global[static_cast<std::size_t>(i)];
+  }
   [[nodiscard]] Index n_edges() const { return static_cast<Index>(edge.rows()); }
   [[nodiscard]] Index n_tets() const { return static_cast<Index>(tet.rows()); }
   /// The group of a kind, or nullptr when no face has that kind.
@@ -55,7 +74,9 @@ inline constexpr int tet_edge_pair[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 
 
 /// Builds the edge topology. Tets with negative orientation (in `x`) are reordered; faces are
 /// oriented away from the tet that owns them. Refuses (exit 3) faces that are not tet faces,
-/// unmapped tags, out-of-range node indices and degenerate tets.
-[[nodiscard]] EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const BoundaryFaces& faces);
+/// unmapped tags, out-of-range node indices and degenerate tets. `numbering` names a rank's
+/// local mesh (owned count, global numbers); without it the mesh is the serial one.
+[[nodiscard]] EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const BoundaryFaces& faces,
+                                               const LocalNumbering& numbering = {});
 
 }  // namespace del::fluid

@@ -24,6 +24,8 @@ FlowSolver::FlowSolver(EdgeTopology topo, const FreeStream& free_stream, const F
               "ridge_ratio = " << opt_.ridge_ratio << " is outside (0, 1)");
   DEL_REQUIRE(free_stream.rho > 0.0 && free_stream.p > 0.0,
               "free stream density " << free_stream.rho << " and pressure " << free_stream.p << " must be positive");
+  owned_global_.resize(static_cast<std::size_t>(topo_.n_owned));
+  for (Index i = 0; i < topo_.n_owned; ++i) owned_global_[static_cast<std::size_t>(i)] = topo_.global(i);
   free_stream_ = Primitive{{free_stream.u.x(), free_stream.u.y(), free_stream.u.z()}, free_stream.p, free_stream.rho};
 }
 
@@ -142,13 +144,17 @@ void FlowSolver::stage_residual(int k, State& w) {
             "internal error: Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
   r_ -= d_;
   if (k == 1) {
-    double acc[2] = {0.0, static_cast<double>(topo_.n_owned)};
-    for (Index i = 0; i < topo_.n_owned; ++i) {
+    // The squares summed in global node order on any rank count (the serial loop's bits); the
+    // node count is an integer, exact in any order.
+    const Index n_owned = topo_.n_owned;
+    square_.resize(static_cast<std::size_t>(n_owned));
+    for (Index i = 0; i < n_owned; ++i) {
       const double v = r_(0, i) / mass_start().mass_lumped[static_cast<std::size_t>(i)];
-      acc[0] += v * v;
+      square_[static_cast<std::size_t>(i)] = v * v;
     }
-    reduce_.sum(std::span<double>(acc, 2));
-    residual_rms_ = std::sqrt(acc[0] / acc[1]);
+    double sum_sq = 0.0;
+    reduce_.ordered_sum(owned_global_, square_, std::span<double>(&sum_sq, 1));
+    residual_rms_ = std::sqrt(sum_sq / reduce_.sum(static_cast<double>(n_owned)));
   }
   ++timings.stages;
 }

@@ -94,6 +94,9 @@ class FlowSolver {
   /// Wall nodes and their normals of the strong wall condition (empty when it is off).
   [[nodiscard]] const WallConstraint& walls() const { return walls_; }
   [[nodiscard]] const FlowOptions& options() const { return opt_; }
+  /// The halo exchange and reductions the solver was built with (global sums of its outputs).
+  [[nodiscard]] par::HaloExchange& halo() const { return halo_; }
+  [[nodiscard]] const par::Reduction& reduction() const { return reduce_; }
   [[nodiscard]] const State& residual() const { return r_; }
   [[nodiscard]] const Points3& positions() const { return x_; }
   /// Bytes held by the solver's arrays (topology, geometry, workspace).
@@ -133,7 +136,8 @@ class FlowSolver {
   EdgeGeometry mass_n_, mass_e_, mass_k_;  ///< per-step mode: masses at x[n], x_end, stage k
 
   State w0_, mw0_, dmw0_, r_, d_, lap_, dw_, rhs_, tmp_;
-  std::vector<double> prim_, sensor_, sensor_den_, dt_node_;
+  std::vector<double> prim_, sensor_, sensor_den_, dt_node_, square_;
+  std::vector<Index> owned_global_;  ///< global number of each owned node (the ordered sums' keys)
   std::vector<std::vector<Primitive>> far_state_;
   double residual_rms_ = 0.0;
 };

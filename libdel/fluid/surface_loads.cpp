@@ -3,15 +3,20 @@
 
 #include <Eigen/Geometry>
 
+#include <vector>
+
 namespace del::fluid {
 
 PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x, const State& w, double gamma, BoundaryKind kind,
-                           double p_ref, const Eigen::Vector3d& moment_ref) {
-  PressureLoad load;
+                           double p_ref, const Eigen::Vector3d& moment_ref, const par::Reduction& reduce) {
+  // Per counted face: force (3), moment (3), area (1), summed in global face order.
+  std::vector<Index> key;
+  std::vector<double> item;
   for (std::size_t g = 0; g < topo.group.size(); ++g) {
     if (topo.group[g].kind != kind) continue;
     const auto& face = topo.group[g].face;
     for (Eigen::Index f = 0; f < face.rows(); ++f) {
+      if (!topo.group[g].face_counted[static_cast<std::size_t>(f)]) continue;
       double p = 0.0;
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
       for (int j = 0; j < 3; ++j) {
@@ -24,11 +29,17 @@ PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x, const Sta
       const Eigen::Vector3d s = 0.5 * (Eigen::Vector3d(x.row(face(f, 1)).transpose()) - p0)
                                           .cross(Eigen::Vector3d(x.row(face(f, 2)).transpose()) - p0);
       const Eigen::Vector3d df = p * s;
-      load.force += df;
-      load.moment += (c - moment_ref).cross(df);
-      load.area += s.norm();
+      const Eigen::Vector3d dm = (c - moment_ref).cross(df);
+      key.push_back(topo.group[g].face_global[static_cast<std::size_t>(f)]);
+      item.insert(item.end(), {df.x(), df.y(), df.z(), dm.x(), dm.y(), dm.z(), s.norm()});
     }
   }
+  double total[7];
+  reduce.ordered_sum(key, item, total);
+  PressureLoad load;
+  load.force = Eigen::Vector3d(total[0], total[1], total[2]);
+  load.moment = Eigen::Vector3d(total[3], total[4], total[5]);
+  load.area = total[6];
   return load;
 }
 

@@ -8,6 +8,7 @@
 #include "libdel/fluid/edge_geometry.hpp"
 #include "libdel/fluid/edge_topology.hpp"
 #include "libdel/fluid/gas.hpp"
+#include "libdel/parallel/comm.hpp"
 
 namespace del::fluid {
 
@@ -17,8 +18,11 @@ struct PressureLoad {
   double area = 0.0;
 };
 
-/// Integrated (p - p_ref) over the faces of `kind`; zero load when no face has that kind.
+/// Integrated (p - p_ref) over the faces of `kind`; zero load when no face has that kind. On a
+/// rank's local mesh the faces it counts (BoundaryGroup::face_counted) are summed over all ranks
+/// in global face order (`reduce.ordered_sum`): the serial bits on any rank count, on every rank.
 [[nodiscard]] PressureLoad pressure_load(const EdgeTopology& topo, const Points3& x, const State& w, double gamma,
-                                         BoundaryKind kind, double p_ref, const Eigen::Vector3d& moment_ref);
+                                         BoundaryKind kind, double p_ref, const Eigen::Vector3d& moment_ref,
+                                         const par::Reduction& reduce);
 
 }  // namespace del::fluid

@@ -5,6 +5,7 @@
 // may include <mpi.h>. Calls are per field and per stage, never inside node or edge loops, so
 // the virtual dispatch costs nothing measurable.
 #include <span>
+#include <vector>
 
 #include "libdel/core/arrays.hpp"
 
@@ -32,6 +33,11 @@ class HaloExchange {
   }
 };
 
+/// The serial loop of `Reduction::ordered_sum` over gathered items (keys distinct): items in
+/// ascending key (sorted only when the keys are not ascending already). `order` is workspace.
+void sum_in_key_order(std::span<const Index> key, std::span<const double> values, std::span<double> out,
+                      std::vector<Index>& order);
+
 /// Global reductions over all ranks; every rank gets the same result (bit-identical).
 class Reduction {
  public:
@@ -44,6 +50,13 @@ class Reduction {
     sum(std::span<double>(&local, 1));
     return local;
   }
+  /// A sum over items spread over the ranks, in one global order that does not depend on the
+  /// rank count: this rank's items carry distinct global keys `key` and `out.size()` values
+  /// each in `values` (item by item); every rank gets
+  ///   out[c] = (((0 + v_0[c]) + v_1[c]) + ...) over all ranks' items in ascending key,
+  /// the bits of the serial loop over the items in key order, on any number of ranks. (A sum of
+  /// per-rank partial sums would depend on where the slab cuts fall.)
+  virtual void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const = 0;
   [[nodiscard]] virtual int rank() const = 0;
   [[nodiscard]] virtual int n_ranks() const = 0;
 };
@@ -58,6 +71,7 @@ class SingleRank final : public HaloExchange, public Reduction {
   [[nodiscard]] double max(double local) const override { return local; }
   void sum(std::span<double>) const override {}
   using Reduction::sum;
+  void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const override;
   [[nodiscard]] int rank() const override { return 0; }
   [[nodiscard]] int n_ranks() const override { return 1; }
 };

@@ -24,6 +24,8 @@ class MpiReduction final : public Reduction {
   /// values[i] <- sum over ranks r = 0..N-1, in that order, of rank r's values[i].
   void sum(std::span<double> values) const override;
   using Reduction::sum;
+  /// Every rank's keys and values gathered (MPI_Allgatherv) and summed in key order on every rank.
+  void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const override;
   [[nodiscard]] int rank() const override { return rank_; }
   [[nodiscard]] int n_ranks() const override { return n_ranks_; }
 
@@ -32,6 +34,9 @@ class MpiReduction final : public Reduction {
   int rank_, n_ranks_;
   /// Gather space, grown to the widest sum seen (the reduction calls are logically const).
   mutable std::vector<double> gathered_;
+  mutable std::vector<Index> keys_, order_;
+  mutable std::vector<double> scatter_;
+  mutable std::vector<int> counts_, offsets_;
 };
 
 }  // namespace del::par

@@ -38,10 +38,10 @@ Partition read_partition(const io::InputFile& in, const io::InputFile* mesh, int
   Partition p;
   p.n_parts = static_cast<int>(r.attr_int("n_parts"));
   p.ghost_layers = static_cast<int>(r.attr_int("ghost_layers"));
-  const std::string redo = "rerun: partition MESH --parts " + std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) +
-                           " --ghost-layers " + std::to_string(p.ghost_layers) + " -o part-" +
-                           std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) + "x" + std::to_string(p.ghost_layers) +
-                           ".h5";
+  const std::string redo =
+      "rerun: partition " + (mesh ? mesh->path() : std::string("MESH")) + " --parts " +
+      std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) + " --ghost-layers " + std::to_string(p.ghost_layers) +
+      " -o part-" + std::to_string(n_ranks > 0 ? n_ranks : p.n_parts) + "x" + std::to_string(p.ghost_layers) + ".h5";
   if (mesh) {
     const std::string u = in.input_uuid("mesh");
     DEL_REQUIRE(u == mesh->uuid(), in.path()

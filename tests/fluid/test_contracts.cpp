@@ -156,14 +156,15 @@ BOOST_AUTO_TEST_CASE(pressure_load_matches_exact_integrals) {
   State w(5, mesh.x.rows());
   for (Eigen::Index i = 0; i < mesh.x.rows(); ++i)
     w.col(i) = conserved(1.0, Eigen::Vector3d::Zero(), 1.0 - c * mesh.x(i, 2), 1.4).array();
-  const auto load = pressure_load(topo, mesh.x, w, 1.4, BoundaryKind::slip_wall, 0.0, Eigen::Vector3d::Zero());
+  const par::SingleRank one;
+  const auto load = pressure_load(topo, mesh.x, w, 1.4, BoundaryKind::slip_wall, 0.0, Eigen::Vector3d::Zero(), one);
   // Round-off of ~200 face terms of size ~0.05: 1e-14.
   BOOST_TEST(std::abs(load.force.z() + c * volume) < 1e-14);
   BOOST_TEST(load.force.head<2>().norm() < 1e-14);
   BOOST_TEST(std::abs(load.area - 2 * (0.8 + 0.6 + 0.48)) < 1e-13);
   const State uniform = uniform_state(mesh.x.rows(), FreeStream{}, 1.4);
   const auto zero =
-      pressure_load(topo, mesh.x, uniform, 1.4, BoundaryKind::slip_wall, 0.0, Eigen::Vector3d(0.3, 0.2, 0.1));
+      pressure_load(topo, mesh.x, uniform, 1.4, BoundaryKind::slip_wall, 0.0, Eigen::Vector3d(0.3, 0.2, 0.1), one);
   BOOST_TEST(zero.force.norm() < 1e-14);
   BOOST_TEST(zero.moment.norm() < 1e-14);
 }

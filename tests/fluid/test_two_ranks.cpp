@@ -1,8 +1,8 @@
 // MPI readiness without MPI: the box is split into two slabs, each "rank" (a thread) holds its
 // owned nodes first and one layer of ghost nodes appended, and an in-process implementation of
 // par::HaloExchange / par::Reduction copies ghost values between the two. The two-rank run must
-// reproduce the serial run at every owned node (to round-off: the edge sums run in another
-// order), on a fixed and on a moving mesh. This proves every neighbour access of the solver
+// reproduce the serial run at every owned node bit for bit (edges in global node order), on a
+// fixed and on a moving mesh. This proves every neighbour access of the solver
 // goes through the exchange interface at the right moments.
 #include <boost/test/unit_test.hpp>
 
@@ -26,6 +26,7 @@ struct Shared {
   std::barrier<> sync{2};
   std::array<std::vector<double>, 2> buffer;
   std::array<std::vector<double>, 2> reduce;
+  std::array<std::vector<Index>, 2> keys;
 };
 
 /// One rank's view: which of its owned nodes the other rank needs (in the other rank's ghost
@@ -63,6 +64,19 @@ class InProcessComm final : public par::HaloExchange, public par::Reduction {
     shared_.sync.arrive_and_wait();
   }
   using Reduction::sum;
+  void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const override {
+    auto& mine = shared_.reduce[static_cast<std::size_t>(rank_)];
+    mine.assign(values.begin(), values.end());
+    shared_.keys[static_cast<std::size_t>(rank_)].assign(key.begin(), key.end());
+    shared_.sync.arrive_and_wait();
+    std::vector<Index> keys = shared_.keys[0];
+    keys.insert(keys.end(), shared_.keys[1].begin(), shared_.keys[1].end());
+    std::vector<double> all = shared_.reduce[0];
+    all.insert(all.end(), shared_.reduce[1].begin(), shared_.reduce[1].end());
+    std::vector<Index> order;
+    par::sum_in_key_order(keys, all, out, order);
+    shared_.sync.arrive_and_wait();
+  }
   [[nodiscard]] int rank() const override { return rank_; }
   [[nodiscard]] int n_ranks() const override { return 2; }
 
@@ -159,9 +173,8 @@ void move(const Points3& x_ref, double t, Points3& x, Points3& u) {
 
 template <class Comm>
 State run(const Points3& x_ref, const Tets& tet, const BoundaryFaces& faces, Index n_owned, Comm& comm, bool moving,
-          int steps) {
-  EdgeTopology topo = build_edge_topology(x_ref, tet, faces);
-  topo.n_owned = n_owned;
+          int steps, std::span<const Index> global = {}) {
+  EdgeTopology topo = build_edge_topology(x_ref, tet, faces, LocalNumbering{n_owned, global, {}});
   const FreeStream fs{1.0, Eigen::Vector3d(0.5, 0, 0), 1.0 / 1.4};
   FlowSolver s(std::move(topo), fs, FlowOptions{}, comm, comm);
   State w = initial_state(x_ref);
@@ -224,7 +237,7 @@ BOOST_AUTO_TEST_CASE(two_slab_ranks_reproduce_the_serial_run) {
       try {
         const auto& m = part[static_cast<std::size_t>(r)];
         InProcessComm comm(shared, r, send[static_cast<std::size_t>(r)], ghost_slots[static_cast<std::size_t>(r)]);
-        out[static_cast<std::size_t>(r)] = run(m.x, m.tet, m.faces, m.n_owned, comm, moving, 15);
+        out[static_cast<std::size_t>(r)] = run(m.x, m.tet, m.faces, m.n_owned, comm, moving, 15, m.global);
       } catch (const std::exception& e) {
         failure[static_cast<std::size_t>(r)] = e.what();
       }
@@ -243,7 +256,8 @@ BOOST_AUTO_TEST_CASE(two_slab_ranks_reproduce_the_serial_run) {
     }
     BOOST_TEST_MESSAGE((moving ? "moving" : "fixed") << " mesh: two ranks vs serial after 15 steps, max difference "
                                                      << worst << " (state scale " << scale << ")");
-    // Round-off only: same arithmetic, different summation order per node; 1e-13 relative.
-    BOOST_TEST(worst < 1e-13 * scale);
+    // Bit for bit: the rank's edges come in the serial order and orientation (global node
+    // numbers), so every owned node adds the same terms in the same order.
+    BOOST_TEST(worst == 0.0);
   }
 }

@@ -99,38 +99,11 @@ struct Run {
   double seconds = 0;
 };
 
-/// Experiment towards bit-identical runs: the rank's edges re-sorted by their global end nodes
-/// (the serial edge order), keeping the local orientation (low local index first), with the
-/// tet-to-edge map renumbered. Nothing else in EdgeTopology names an edge.
-void order_edges_globally(EdgeTopology& topo, const std::vector<Index>& local_to_global) {
-  const Index n_e = topo.n_edges();
-  std::vector<Index> perm(static_cast<std::size_t>(n_e));
-  std::iota(perm.begin(), perm.end(), 0);
-  auto key = [&](Index e) {
-    const Index a = local_to_global[static_cast<std::size_t>(topo.edge(e, 0))];
-    const Index b = local_to_global[static_cast<std::size_t>(topo.edge(e, 1))];
-    return std::pair(std::min(a, b), std::max(a, b));
-  };
-  std::sort(perm.begin(), perm.end(), [&](Index a, Index b) { return key(a) < key(b); });
-  std::vector<Index> new_of(static_cast<std::size_t>(n_e));
-  IndexRows<2> edge(n_e, 2);
-  for (Index k = 0; k < n_e; ++k) {
-    new_of[static_cast<std::size_t>(perm[static_cast<std::size_t>(k)])] = k;
-    edge.row(k) = topo.edge.row(perm[static_cast<std::size_t>(k)]);
-  }
-  topo.edge = edge;
-  for (Eigen::Index t = 0; t < topo.tet_edge.rows(); ++t)
-    for (int j = 0; j < 6; ++j) topo.tet_edge(t, j) = new_of[static_cast<std::size_t>(topo.tet_edge(t, j))];
-}
-
 /// `steps` steps from the initial state on a fixed or moving mesh; dt from the solver, or
 /// `fixed_dt[n]` when given.
-Run run(const Points3& x, const Tets& tets, const BoundaryFaces& faces, Index n_owned, par::HaloExchange& halo,
-        par::Reduction& reduce, bool moving, const std::vector<double>* fixed_dt = nullptr,
-        const std::vector<Index>* global_edge_order = nullptr) {
-  EdgeTopology topo = build_edge_topology(x, tets, faces);
-  topo.n_owned = n_owned;
-  if (global_edge_order) order_edges_globally(topo, *global_edge_order);
+Run run(const Points3& x, const Tets& tets, const BoundaryFaces& faces, const LocalNumbering& numbering,
+        par::HaloExchange& halo, par::Reduction& reduce, bool moving, const std::vector<double>* fixed_dt = nullptr) {
+  EdgeTopology topo = build_edge_topology(x, tets, faces, numbering);
   FlowSolver s(std::move(topo), free_stream, FlowOptions{}, halo, reduce);
   Points3 xm(x.rows(), 3), um(x.rows(), 3);
   const MeshMotion motion = [&](double t, Points3& xo, Points3& uo) { move(x, t, xo, uo); };
@@ -169,8 +142,7 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
   for (bool moving : {false, true}) {
     const std::string mesh_kind = moving ? "moving mesh" : "fixed mesh";
     par::SingleRank serial_comm;
-    const Run serial =
-        run(box.x, box.tet, global_faces, static_cast<Index>(box.x.rows()), serial_comm, serial_comm, moving);
+    const Run serial = run(box.x, box.tet, global_faces, {}, serial_comm, serial_comm, moving);
     const double scale = serial.w.abs().maxCoeff();
     // The bump must have moved: the serial state after 20 steps differs from the initial one.
     check((serial.w - initial_state(box.x)).abs().maxCoeff() > 1e-3, mesh_kind + ": the flow evolves over 20 steps");
@@ -185,12 +157,11 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       int layers;
       par::LocalCells cells;
       const char* name;
-      bool global_edges = false;
     };
-    for (const Setup& setup :
-         {Setup{1, par::LocalCells::touching_owned, "1 ghost layer, cells touching owned nodes"},
-          Setup{2, par::LocalCells::all_local, "2 ghost layers, all local cells"},
-          Setup{1, par::LocalCells::touching_owned, "1 ghost layer, edges in global order", true}}) {
+    for (const Setup& setup : {Setup{1, par::LocalCells::touching_owned, "1 ghost layer, cells touching owned nodes"},
+                               Setup{2, par::LocalCells::all_local, "2 ghost layers, all local cells"},
+                               Setup{4, par::LocalCells::touching_owned, "4 ghost layers, cells touching owned nodes"},
+                               Setup{4, par::LocalCells::all_local, "4 ghost layers, all local cells"}}) {
       const par::Partition p = par::partition_slabs(box.x, box.tet, comm.size(), setup.layers);
       const par::RankPart& part = p.ranks[static_cast<std::size_t>(me)];
       const par::LocalMesh m = par::build_local_mesh(box.x, box.tet, box.face, box.tag, part, setup.cells);
@@ -199,8 +170,8 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       const BoundaryFaces local_faces = faces_of(m.faces, m.face_tag);
       par::MpiHalo mpi_halo(comm, part, 5);
       TimedHalo halo(mpi_halo);
-      const Run par_run = run(m.x, m.tets, local_faces, m.n_owned, halo, reduce, moving, nullptr,
-                              setup.global_edges ? &m.local_to_global : nullptr);
+      const LocalNumbering numbering{m.n_owned, m.local_to_global, m.face_global};
+      const Run par_run = run(m.x, m.tets, local_faces, numbering, halo, reduce, moving);
 
       double worst = 0.0;
       Index identical = 0;
@@ -229,16 +200,14 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
          << ", residual rms relative difference " << rms_diff << ", slowest rank 20 steps " << par_seconds
          << " s of which " << halo_seconds << " s in " << halo.calls << " exchanges";
       check.note(os.str());
-      // Round-off only: each owned node sums the same edge and face terms as in the serial run,
-      // in another order (local edge order differs where ghosts are renumbered after the owned
-      // nodes); 20 steps of 5 stages each grow this to ~1e-15 relative, well under 1e-13.
-      check(worst_all < 1e-13 * scale, mesh_kind + ", " + setup.name + ": owned states agree with the serial run");
-      check(dt_all < 1e-13, mesh_kind + ", " + setup.name + ": time steps agree with the serial run");
-      // The residual norm is a global sum (rank order): the same bits on every rank, and the
-      // serial norm to round-off (1e-12 relative: sums of 864 squares in another order).
+      // Bit for bit: edges ordered and oriented by global node number, so each owned node sums
+      // the serial terms in the serial order; the residual norm summed in global node order.
+      check(worst_all == 0.0 && identical_all == static_cast<double>(box.x.rows()),
+            mesh_kind + ", " + setup.name + ": owned states equal the serial run's bit for bit");
+      check(dt_all == 0.0, mesh_kind + ", " + setup.name + ": time steps equal the serial run's");
       check(reduce.min(par_run.rms) == reduce.max(par_run.rms),
             mesh_kind + ", " + setup.name + ": residual norm identical on all ranks");
-      check(rms_diff < 1e-12, mesh_kind + ", " + setup.name + ": residual norm agrees with the serial run");
+      check(par_run.rms == serial.rms, mesh_kind + ", " + setup.name + ": residual norm equals the serial one");
 
       // Negative control: the same local mesh with ghosts never refreshed must differ visibly.
       // It runs with the serial time steps and no collective call, so a rank whose stale
@@ -247,7 +216,7 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
         par::SingleRank no_exchange;
         double off = 0.0;
         try {
-          const Run stale = run(m.x, m.tets, local_faces, m.n_owned, no_exchange, no_exchange, false, &serial.dt);
+          const Run stale = run(m.x, m.tets, local_faces, numbering, no_exchange, no_exchange, false, &serial.dt);
           for (Index l = 0; l < m.n_owned; ++l)
             for (int c = 0; c < 5; ++c)
               off =

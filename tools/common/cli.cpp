@@ -83,7 +83,7 @@ int Tool::run(int argc, char** argv, const std::function<void(const Context&)>& 
 
   std::string cmd;
   for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + quote(argv[i]);
-  const Log log(name_, quiet_);
+  const Log log(name_, quiet_ || quiet_always_);
   try {
     body(Context{log, io::Provenance{name_, cmd, app_.config_to_str(true, false)}});
     return 0;

@@ -22,6 +22,9 @@ class Tool {
   /// `description`: what the program does; `examples`: lines shown at the end of --help.
   Tool(std::string name, const std::string& description, const std::string& examples);
   CLI::App& app() { return app_; }
+  /// Notes and results off whatever the command line says (the ranks other than 0 of a parallel
+  /// run, whose output rank 0 prints); errors still print.
+  void quiet_always() { quiet_always_ = true; }
   /// Parses argv, runs `body`, maps errors to exit statuses; returns the status for main().
   int run(int argc, char** argv, const std::function<void(const Context&)>& body);
 
@@ -29,6 +32,7 @@ class Tool {
   std::string name_;
   CLI::App app_;
   bool quiet_ = false;
+  bool quiet_always_ = false;
 };
 
 /// The exit-status paragraph every --help shows.

@@ -17,6 +17,13 @@ void add_delrun_options(CLI::App& app, DelrunCommandLine& cl) {
       ->expected(1, 3)
       ->check(CLI::ExistingFile);
   app.add_option("-o,--output", d.run_dir, "Run folder")->required();
+  app.add_option("--partition", fo.partition,
+                 "Parallel run (mpirun -n N delrun ...): part-NxL.h5 made by `partition` for this mesh and N "
+                 "(another mesh or rank count: exit 3). Without it one rank needs none and N ranks partition on "
+                 "the fly with 1 ghost layer (a note says how to save one and reuse it). Results are the serial "
+                 "run's bit for bit on any N")
+      ->check(CLI::ExistingFile)
+      ->group("Parallel");
 
   const char* t = "Time (both modes)";
   app.add_option_function<double>(

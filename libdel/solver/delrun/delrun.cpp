@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "libdel/core/error.hpp"
+#include "libdel/parallel/world.hpp"
 #include "libdel/solver/coupled/coupled_run.hpp"
 #include "libdel/solver/flow/flow_run.hpp"
 
@@ -58,6 +59,8 @@ DelrunResult run_flow_mode(DelrunOptions& d, const io::Provenance& prov, const L
 }
 
 DelrunResult run_structure_mode(DelrunOptions& d, const io::Provenance& prov, const Log& log) {
+  DEL_REQUIRE(!d.flow.world || d.flow.world->size() == 1,
+              "delrun --structure-only runs on one rank (the plate is small); run it without mpirun");
   auto& o = d.structure;
   o.wing = d.inputs[0];
   o.modes = d.inputs[1];

@@ -9,6 +9,8 @@
 #include "libdel/io/history_writer.hpp"
 #include "libdel/io/schemas.hpp"
 #include "libdel/parallel/comm.hpp"
+#include "libdel/parallel/world.hpp"
+#include "libdel/solver/flow/flow_domain.hpp"
 
 namespace del::flowrun {
 namespace fs = std::filesystem;
@@ -28,17 +30,24 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
   const Reference ref = resolve_reference(c, o.moment_ref, wing ? &*wing : nullptr);
   const Index n = static_cast<Index>(m.x.rows());
 
-  par::SingleRank comm;
-  fluid::FlowSolver s(fluid::build_edge_topology(m.x, m.tets, m.faces), c.free_stream(), c.numerics, comm, comm);
-  s.set_mesh(m.x);
+  // This rank's slab (the whole mesh on one rank); outputs in global numbering from rank 0.
+  const par::World one_rank;
+  const par::World& world = o.world ? *o.world : one_rank;
+  const bool root = world.root();
+  const FlowDomain dom = make_flow_domain(world, m, mesh, o.partition, log);
+  const FlowMesh& lm = dom.mesh;
+  fluid::FlowSolver s(fluid::build_edge_topology(lm.x, lm.tets, lm.faces, dom.numbering()), c.free_stream(), c.numerics,
+                      *dom.halo, dom.reduction());
+  s.set_mesh(lm.x);
+  const Index n_local = static_cast<Index>(lm.x.rows());
 
   const std::string mode = c.steady ? "steady" : "time-accurate";
-  fluid::State w = fluid::uniform_state(n, c.free_stream(), c.gamma);
+  fluid::State w = fluid::uniform_state(n_local, c.free_stream(), c.gamma);
   RunPoint at;
   bool resume_history = false;
   if (!o.restart.empty()) {
     RestartState r = read_restart(o.restart, mesh, n);
-    w = std::move(r.w);
+    w = dom.scatter(r.w);
     if (r.mode == mode) {
       at = r.at;  // same mode: continue its clock, step count and residual reference
       resume_history = fs::exists(o.restart) && fs::exists(fs::path(o.run_dir) / "flow.h5") &&
@@ -48,7 +57,8 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
   }
   if (!resume_history) at.history_rows = 0;
 
-  fs::create_directories(o.run_dir);
+  world.barrier();  // every rank has read the restart file before rank 0 may overwrite it
+  if (root) fs::create_directories(o.run_dir);
   const std::string flow_file = (fs::path(o.run_dir) / "flow.h5").string();
   const std::string hist_file = (fs::path(o.run_dir) / "history.h5").string();
   io::HistoryLayout layout;
@@ -56,30 +66,47 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
   layout.root_chord = ref.chord;
   std::vector<std::pair<std::string, const io::InputFile*>> inputs = {{"mesh", &mesh}};
   if (wing) inputs.emplace_back("wing", &*wing);
-  io::HistoryWriter history = resume_history
-                                  ? io::HistoryWriter::resume(hist_file, static_cast<std::size_t>(at.history_rows), 0)
-                                  : io::HistoryWriter(hist_file, layout, prov, inputs);
+  std::optional<io::HistoryWriter> history;  // rank 0 writes; every rank computes the same rows
+  if (root) {
+    if (resume_history)
+      history.emplace(io::HistoryWriter::resume(hist_file, static_cast<std::size_t>(at.history_rows), 0));
+    else
+      history.emplace(hist_file, layout, prov, inputs);
+  }
 
   FlowRunSummary sum;
   sum.n_nodes = n;
   sum.n_tets = static_cast<Index>(m.tets.rows());
   sum.flow_file = flow_file;
+  // The wall faces read ghost nodes too: their values refreshed first (nothing to do on one rank).
+  auto coefficients = [&](fluid::State& state) {
+    dom.halo->exchange({state.data(), fluid::n_vars, n_local});
+    return wing_coefficients(s, state, c, ref);
+  };
   auto record = [&](const Coefficients& k) {
     const double row[6] = {at.time, static_cast<double>(at.step), at.residual, k.cl, k.cd, k.cm};
-    history.add_series(row);
+    if (history) history->add_series(row);
+    ++at.history_rows;
   };
   auto save = [&](const fluid::State& state, const Coefficients& k) {
-    history.flush();
-    at.history_rows = static_cast<long>(history.series_rows());
+    if (history) history->flush();
     std::vector<double> res;  // empty when no step ran (a restart with nothing left to do)
     const auto& minv = s.geometry().mass_lumped_inv;
-    if (s.residual().cols() == n)
-      for (Index i = 0; i < n; ++i) res.push_back(s.residual()(0, i) * minv[static_cast<std::size_t>(i)]);
-    write_flow_file(flow_file, prov, mesh, wing ? &*wing : nullptr, m, state, c, ref, at, k, res);
+    const bool have_residual = s.residual().cols() == n_local;
+    if (have_residual) {
+      std::vector<double> local(static_cast<std::size_t>(n_local));
+      for (Index i = 0; i < n_local; ++i)
+        local[static_cast<std::size_t>(i)] = s.residual()(0, i) * minv[static_cast<std::size_t>(i)];
+      res = dom.gather(local.data(), 1);
+    }
+    const fluid::State global = dom.gather(state);  // collective
+    if (root) write_flow_file(flow_file, prov, mesh, wing ? &*wing : nullptr, m, global, c, ref, at, k, res);
   };
 
-  log.note("flow run (" + mode + "): " + std::to_string(n) + " nodes, " + std::to_string(m.tets.rows()) + " tets, " +
-           std::to_string(s.topology().n_edges()) + " edges");
+  if (root)
+    log.note("flow run (" + mode + "): " + std::to_string(n) + " nodes, " + std::to_string(m.tets.rows()) + " tets, " +
+             std::to_string(s.topology().n_edges()) + " edges" +
+             (world.size() > 1 ? " on rank 0 of " + std::to_string(world.size()) : ""));
   const Timer timer;
   fluid::State w_good = w;
   std::vector<double> prim_check;
@@ -93,6 +120,7 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
     return c.duration > 0 && at.time >= c.duration;
   };
   // A restarted steady run that already met its drop stops at once.
+  bool agreed_failure = false;  // every rank failed the same check (several ranks may then save together)
   while (!done()) {
     w_good = w;
     const RunPoint before = at;
@@ -112,25 +140,36 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
       DEL_CHECK(std::isfinite(res), "the density residual is not finite");
       // The step's own result must be physical too: the solver checks each stage's input, so a
       // last stage that goes non-physical would otherwise be saved as the "last good" state.
-      if (const Index bad = fluid::compute_primitives(w, c.gamma, prim_check); bad >= 0)
-        DEL_FAIL(compute, "non-physical flow state at node " << bad << " (x = " << m.x(bad, 0) << ", " << m.x(bad, 1)
-                                                             << ", " << m.x(bad, 2) << "): rho = " << w(0, bad));
+      // Owned nodes only (ghosts are refreshed before use), agreed by every rank.
+      const Index bad = dom.serial() ? fluid::compute_primitives(w, c.gamma, prim_check)
+                                     : fluid::compute_primitives(w.leftCols(dom.n_owned), c.gamma, prim_check);
+      if (dom.reduction().max(bad >= 0 ? 1.0 : 0.0) > 0.0) {
+        agreed_failure = true;
+        if (bad >= 0)
+          DEL_FAIL(compute, "non-physical flow state at node " << dom.local_to_global[static_cast<std::size_t>(bad)]
+                                                               << " (x = " << lm.x(bad, 0) << ", " << lm.x(bad, 1)
+                                                               << ", " << lm.x(bad, 2) << "): rho = " << w(0, bad));
+        DEL_FAIL(compute, "non-physical flow state on another rank");
+      }
       ++at.step;
       at.residual = res;
       if (at.residual_first <= 0) at.residual_first = res;
     } catch (const Error& e) {
+      // On several ranks only the agreed failure of the step's check continues here together; a
+      // failure inside a stage on one rank goes to the program, which stops every rank.
       if (e.code() != Exit::compute) throw;
+      if (!dom.serial() && !agreed_failure) throw;
       at = before;
       at.status = "diverged";
-      save(w_good, wing_coefficients(s, w_good, c, ref));
+      save(w_good, coefficients(w_good));
       DEL_FAIL(compute, "flow blew up at step " << before.step + 1 << " (t = " << before.time << " s): " << e.what()
                                                 << "; last good state (step " << before.step << ") saved to "
                                                 << flow_file);
     }
     const bool last = done();
-    if ((at.step - step0) % o.history_every == 0 || last) record(wing_coefficients(s, w, c, ref));
+    if ((at.step - step0) % o.history_every == 0 || last) record(coefficients(w));
     if ((at.step - step0) % o.progress_every == 0 || last) {
-      const auto k = wing_coefficients(s, w, c, ref);
+      const auto k = coefficients(w);
       std::ostringstream os;
       os.precision(4);
       os << "step " << at.step << (c.steady ? "" : "  t " + std::to_string(at.time) + " s") << "  residual "
@@ -146,7 +185,7 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
         at.residual_first > 0 && at.residual <= c.residual_drop * at.residual_first ? "converged" : "step-limit";
   else
     at.status = c.duration > 0 && at.time >= c.duration ? "end-time" : "step-limit";
-  sum.coef = wing_coefficients(s, w, c, ref);
+  sum.coef = coefficients(w);
   save(w, sum.coef);
   sum.end = at;
   return sum;

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace del::par {
+class World;
+}
+
 namespace del::flowrun {
 
 struct FlowRunOptions {
@@ -17,6 +21,9 @@ struct FlowRunOptions {
   std::string run_dir;     ///< run folder (created)
   std::string conditions;  ///< TOML conditions file (keys as in conditions.hpp), optional
   std::string restart;     ///< flow.h5 to start from (optional)
+  std::string partition;   ///< part-NxL.h5 of the mesh for the run's rank count (optional)
+  /// The ranks the run spans (the program's MPI world); null: one rank.
+  const par::World* world = nullptr;
 
   // Mode and stopping.
   bool steady = false;                  ///< local time stepping to a residual drop
