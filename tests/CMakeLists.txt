@@ -34,6 +34,6 @@ endfunction()
 
 # support first: what every test links (tests/support/CMakeLists.txt).
 foreach(dir support advfront corotational coupled coupling delrun docs flowrun fluid geometry import io motion parallel_mpi
-            partition post structure wing)
+            parallel_run partition post structure wing)
   add_subdirectory(${dir})
 endforeach()

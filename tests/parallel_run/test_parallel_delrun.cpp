@@ -1,0 +1,139 @@
+// delrun under mpiexec as a user runs it, against the serial run: the FX-35 tiny chain's steady
+// flow and time-accurate flow on 2, 3 and 4 ranks with one and four ghost layers (partitions made
+// on the fly and by `partition`) must give the serial history.h5 series and final state bit for
+// bit (compared with ==, no tolerance); a run written on 3 ranks continues on 1 and 2 to the
+// uninterrupted serial run's bits; a partition of another mesh or rank count is refused (exit 3,
+// naming both); a rank that fails mid-run stops every rank at once (exit 1, no hang).
+#include <boost/test/unit_test.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "libdel/io/h5.hpp"
+#include "tests/support/run_program.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using del::test::run_program;
+
+namespace {
+
+const std::string bin = DEL_BIN_DIR;
+// Open MPI refuses root without these (CI runs as root); --oversubscribe: 3-4 ranks on 2 cores.
+const std::string mpi = std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + DEL_MPIEXEC +
+                        " --oversubscribe -n ";
+
+struct Chain {
+  del::test::TempDir dir{"parallel"};
+  std::string wing = dir.file("wing.h5"), mesh = dir.file("mesh.h5"), other_mesh = dir.file("other.h5");
+  Chain() {
+    require(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + wing);
+    require(bin + "/advfront " + wing + " --resolution tiny -q -o " + mesh);
+    require(bin + "/advfront " + wing + " --resolution tiny -q -o " + other_mesh);
+    for (const char* p : {"2x4", "3x1", "4x4", "4x1"}) {
+      const std::string n(1, p[0]), l(1, p[2]);
+      require(bin + "/partition " + mesh + " --parts " + n + " --ghost-layers " + l + " -q -o " + part(p));
+    }
+  }
+  [[nodiscard]] std::string part(const std::string& nxl) const { return dir.file("part-" + nxl + ".h5"); }
+  static void require(const std::string& cmd) {
+    std::string err;
+    if (run_program(cmd, &err) != 0) throw std::runtime_error(cmd + " failed: " + err);
+  }
+};
+
+const Chain& chain() {
+  static const Chain c;
+  return c;
+}
+
+std::vector<double> dataset(const std::string& file, const std::string& name) {
+  return del::h5::File::open_read(file).root().read<double>(name);
+}
+
+/// Both run folders' history series and final flow state are the same bits.
+void require_identical(const std::string& serial, const std::string& parallel, const std::string& what) {
+  const auto hs = dataset(serial + "/history.h5", "series"), hp = dataset(parallel + "/history.h5", "series");
+  BOOST_TEST_REQUIRE(hs.size() > 6u);
+  BOOST_TEST(hs == hp, what << ": history.h5 /series differs from the serial run's");
+  const auto ws = dataset(serial + "/flow.h5", "flow/W"), wp = dataset(parallel + "/flow.h5", "flow/W");
+  BOOST_TEST(ws == wp, what << ": flow.h5 /flow/W differs from the serial run's");
+}
+
+const std::string steady = " --steady --mach 0.93 --density 0.08 --max-steps 40 -q ";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(steady_and_time_accurate_flow_equal_serial_bit_for_bit) {
+  const Chain& c = chain();
+  const std::string flow = bin + "/delrun " + c.mesh + " " + c.wing;
+  const std::string s = c.dir.file("steady-1");
+  BOOST_REQUIRE(run_program(flow + steady + "-o " + s) == 0);
+  struct Case {
+    int ranks;
+    std::string partition;  // empty: made on the fly (1 ghost layer)
+  };
+  for (const Case& k : {Case{2, ""}, Case{2, "2x4"}, Case{3, "3x1"}, Case{4, "4x4"}}) {
+    const std::string name = "steady-" + std::to_string(k.ranks) + "-" + (k.partition.empty() ? "fly" : k.partition);
+    const std::string opt = k.partition.empty() ? "" : " --partition " + c.part(k.partition);
+    BOOST_REQUIRE(run_program(mpi + std::to_string(k.ranks) + " " + flow + steady + opt + " -o " + c.dir.file(name)) ==
+                  0);
+    require_identical(s, c.dir.file(name), name);
+  }
+  // Time-accurate (global step) from the steady state, 20 steps.
+  const std::string ta = " --restart " + s + "/flow.h5 --mach 0.93 --density 0.08 --max-steps 20 -q ";
+  const std::string t = c.dir.file("ta-1");
+  BOOST_REQUIRE(run_program(flow + ta + "-o " + t) == 0);
+  for (const Case& k : {Case{2, "2x4"}, Case{3, "3x1"}, Case{4, "4x1"}}) {
+    const std::string name = "ta-" + std::to_string(k.ranks) + "-" + k.partition;
+    BOOST_REQUIRE(run_program(mpi + std::to_string(k.ranks) + " " + flow + ta + " --partition " + c.part(k.partition) +
+                              " -o " + c.dir.file(name)) == 0);
+    require_identical(t, c.dir.file(name), name);
+  }
+  // Written on 3 ranks (10 steps), continued on 1 and on 2 ranks to step 20: the serial run's bits.
+  const std::string half = " --mach 0.93 --density 0.08 -q --max-steps ";
+  const std::string first = c.dir.file("ta-3-half");
+  BOOST_REQUIRE(run_program(mpi + "3 " + flow + " --restart " + s + "/flow.h5" + half + "10 --partition " +
+                            c.part("3x1") + " -o " + first) == 0);
+  for (int m : {1, 2}) {
+    const std::string cont = c.dir.file("ta-3-then-" + std::to_string(m));
+    fs::copy(first, cont, fs::copy_options::recursive);
+    const std::string launcher = m == 1 ? "" : mpi + std::to_string(m) + " ";
+    BOOST_REQUIRE(run_program(launcher + flow + " --restart " + cont + "/flow.h5" + half + "20 -o " + cont) == 0);
+    require_identical(t, cont, "3 ranks then " + std::to_string(m));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(partition_of_another_mesh_or_rank_count_is_refused) {
+  const Chain& c = chain();
+  std::string err;
+  const std::string flow = bin + "/delrun " + c.mesh + " " + c.wing;
+  BOOST_TEST(run_program(mpi + "2 " + flow + steady + "--partition " + c.part("3x1") + " -o " + c.dir.file("bad1"),
+                         &err) == 3);
+  BOOST_TEST(err.find(c.part("3x1")) != std::string::npos, err);
+  BOOST_TEST(err.find("3 parts but the run has 2 ranks") != std::string::npos, err);
+  BOOST_TEST(err.find(c.mesh) != std::string::npos, err);  // the command to rerun names the mesh
+  // A partition of another mesh (the same wing meshed again: another uuid) on the right count.
+  const std::string other_part = c.dir.file("other-2x1.h5");
+  BOOST_REQUIRE(run_program(bin + "/partition " + c.other_mesh + " --parts 2 -q -o " + other_part) == 0);
+  BOOST_TEST(
+      run_program(mpi + "2 " + flow + steady + "--partition " + other_part + " -o " + c.dir.file("bad2"), &err) == 3);
+  BOOST_TEST(err.find(other_part) != std::string::npos, err);
+  BOOST_TEST(err.find(c.mesh) != std::string::npos, err);
+  BOOST_TEST(!fs::exists(c.dir.path() / "bad1" / "history.h5"));
+}
+
+BOOST_AUTO_TEST_CASE(a_failing_rank_stops_every_rank) {
+  const Chain& c = chain();
+  std::string err;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = run_program("env DEL_TEST_FAIL_AT=1:5 " + mpi + "2 -x DEL_TEST_FAIL_AT " + bin + "/delrun " + c.mesh +
+                                 " " + c.wing + steady + "-o " + c.dir.file("fail"),
+                             &err);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BOOST_TEST(rc == 1, err);
+  BOOST_TEST(err.find("rank 1 of 2: failure injected") != std::string::npos, err);
+  BOOST_TEST(seconds < 30.0);
+}
