@@ -68,7 +68,11 @@ int main(int argc, char** argv) {
       "velocity kick in one mode of modes.h5 or from the static equilibrium under a tip load. Writes\n"
       "history.h5: tip LE/TE displacements (m), tip plunge (m) and pitch (rad), kinetic and strain energy\n"
       "and external work (J) every step, the state every --state-every steps. SIGINT/SIGTERM stop at the\n"
-      "end of a step with the history flushed (exit 4; no checkpoint/resume yet).",
+      "end of a step with the history flushed (exit 4; no checkpoint/resume yet).\n"
+      "Parallel (flow runs): mpirun -n N delrun mesh.h5 wing.h5 ... [--partition part-NxL.h5] runs the flow on N\n"
+      "spanwise slabs (made once by `partition`, or on the fly with one ghost layer) and gives the serial run's\n"
+      "history and flow.h5 bit for bit on any N; rank 0 writes the run folder. A failing rank stops every rank\n"
+      "(exit 1). The coupled run and --structure-only run on one rank.",
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.08 --cycles 3 -o runs/M0.93-rho0.08/\n"
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.2 --start-flow runs/M0.93-rho0.08/steady/flow.h5 -o "
       "runs/M0.93-rho0.2/\n"
@@ -76,6 +80,8 @@ int main(int argc, char** argv) {
       "  delrun mesh.h5 wing.h5 --steady --mach 0.93 --density 0.08 -o runs/M0.93-steady/\n"
       "  delrun mesh.h5 wing.h5 --restart runs/M0.93-steady/flow.h5 --duration 0.1 --mach 0.93 --density 0.08 -o "
       "runs/t/\n"
+      "  partition mesh.h5 --parts 2 -o part-2x1.h5 && mpirun -n 2 delrun mesh.h5 wing.h5 --steady --mach 0.93 "
+      "--density 0.08 --partition part-2x1.h5 -o runs/M0.93-steady/\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/fx35-free/\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/fx35-1T/ --kick-mode 1T --kick-velocity 0.5 --cycles 20\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/tip/ --tip-load 20 --duration 0.5 --plot");

@@ -1,10 +1,12 @@
-// Serial = parallel for the flow solver under mpiexec (2 or 3 ranks): a perturbed box (far field
-// at x = 0 and x = 1, slip walls on the other four sides) with a smooth density/pressure/
-// velocity bump is run 20 steps serially (every rank runs the whole mesh with par::SingleRank)
-// on a fixed and on a moving mesh, and partitioned (slabs in y, MpiHalo + MpiReduction on the rank's local mesh). Every
-// owned node must agree with the serial run to round-off; a run whose halo never exchanges must not (so the comparison
-// can fail). Two set-ups: one ghost layer with the cells touching owned nodes (the fluid contract), and two ghost
-// layers keeping every local cell (extra ghost-only cells must not change the owned answer).
+// Serial = parallel for the flow solver under mpiexec (2 or 3 ranks), bit for bit: a perturbed box
+// (far field at x = 0 and x = 1, slip walls on the other four sides) with a smooth
+// density/pressure/velocity bump is run 20 steps serially (every rank runs the whole mesh with
+// par::SingleRank) on a fixed and on a moving mesh, and partitioned (slabs in y, MpiHalo +
+// MpiReduction on the rank's local mesh, edges built from its global numbering). Every owned
+// node, every time step and the residual norm must equal the serial run's bits; a run whose halo
+// never exchanges must differ (so the comparison can fail). Set-ups: 1 ghost layer with the cells
+// touching owned nodes (the fluid contract), 2 and 4 layers keeping every local cell or only
+// those touching owned nodes (extra ghosts must not change the owned answer).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
