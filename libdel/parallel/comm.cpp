@@ -30,6 +30,17 @@ void sum_in_key_order(std::span<const Index> key, std::span<const double> values
   for (const Index i : order) add(static_cast<std::size_t>(i));
 }
 
+void place_items(std::span<const Index> key, std::span<const double> values, int n_comp, std::span<double> out) {
+  const auto nc = static_cast<std::size_t>(n_comp);
+  DEL_CHECK(values.size() == key.size() * nc,
+            "internal error: gather of " << key.size() << " items with " << values.size() << " values");
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const auto at = static_cast<std::size_t>(key[i]) * nc;
+    DEL_CHECK(key[i] >= 0 && at + nc <= out.size(), "internal error: gather key " << key[i] << " out of range");
+    std::copy_n(values.data() + i * nc, nc, out.data() + at);
+  }
+}
+
 void SingleRank::ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const {
   std::vector<Index> order;
   sum_in_key_order(key, values, out, order);

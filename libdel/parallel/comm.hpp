@@ -57,9 +57,17 @@ class Reduction {
   /// the bits of the serial loop over the items in key order, on any number of ranks. (A sum of
   /// per-rank partial sums would depend on where the slab cuts fall.)
   virtual void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const = 0;
+  /// Every rank's items copied into one array on every rank: item i of this rank (`n_comp`
+  /// values) goes to out[key[i] * n_comp ...]; entries no rank gave are left as they were. No
+  /// arithmetic: the same bits everywhere (the wing's surface pressures for the replicated plate).
+  virtual void gather_all(std::span<const Index> key, std::span<const double> values, int n_comp,
+                          std::span<double> out) const = 0;
   [[nodiscard]] virtual int rank() const = 0;
   [[nodiscard]] virtual int n_ranks() const = 0;
 };
+
+/// The one-rank gather_all: each item copied to its key's place.
+void place_items(std::span<const Index> key, std::span<const double> values, int n_comp, std::span<double> out);
 
 /// One rank, no ghosts: the exchange has nothing to do and a reduction is the identity.
 /// Needs no MPI, so serial tools and tests run without MPI_Init.
@@ -72,6 +80,10 @@ class SingleRank final : public HaloExchange, public Reduction {
   void sum(std::span<double>) const override {}
   using Reduction::sum;
   void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const override;
+  void gather_all(std::span<const Index> key, std::span<const double> values, int n_comp,
+                  std::span<double> out) const override {
+    place_items(key, values, n_comp, out);
+  }
   [[nodiscard]] int rank() const override { return 0; }
   [[nodiscard]] int n_ranks() const override { return 1; }
 };

@@ -35,11 +35,15 @@ void MpiReduction::sum(std::span<double> values) const {
   }
 }
 
-void MpiReduction::ordered_sum(std::span<const Index> key, std::span<const double> values,
-                               std::span<double> out) const {
-  const int n_comp = static_cast<int>(out.size());
-  DEL_CHECK(values.size() == key.size() * out.size(),
-            "internal error: ordered sum of " << key.size() << " items with " << values.size() << " values");
+void MpiReduction::gather_all(std::span<const Index> key, std::span<const double> values, int n_comp,
+                              std::span<double> out) const {
+  gather_items(key, values, n_comp);
+  place_items(keys_, gathered_, n_comp, out);
+}
+
+void MpiReduction::gather_items(std::span<const Index> key, std::span<const double> values, int n_comp) const {
+  DEL_CHECK(values.size() == key.size() * static_cast<std::size_t>(n_comp),
+            "internal error: gather of " << key.size() << " items with " << values.size() << " values");
   const auto n_ranks = static_cast<std::size_t>(n_ranks_);
   counts_.resize(n_ranks);
   offsets_.resize(n_ranks);
@@ -59,10 +63,16 @@ void MpiReduction::ordered_sum(std::span<const Index> key, std::span<const doubl
     counts_[r] *= n_comp;
     offsets_[r] *= n_comp;
   }
-  gathered_.resize(static_cast<std::size_t>(total) * out.size());
+  gathered_.resize(static_cast<std::size_t>(total) * static_cast<std::size_t>(n_comp));
   mpi_check(MPI_Allgatherv(values.data(), mine * n_comp, MPI_DOUBLE, gathered_.data(), counts_.data(), offsets_.data(),
                            MPI_DOUBLE, comm_),
             "MPI_Allgatherv (ordered sum values)");
+}
+
+void MpiReduction::ordered_sum(std::span<const Index> key, std::span<const double> values,
+                               std::span<double> out) const {
+  gather_items(key, values, static_cast<int>(out.size()));
+  const auto total = static_cast<Index>(keys_.size());
   // Dense keys 0..total-1 (nodes): scatter into key order, no sort.
   bool dense = true;
   for (const Index k : keys_) dense = dense && k >= 0 && k < total;

@@ -26,10 +26,15 @@ class MpiReduction final : public Reduction {
   using Reduction::sum;
   /// Every rank's keys and values gathered (MPI_Allgatherv) and summed in key order on every rank.
   void ordered_sum(std::span<const Index> key, std::span<const double> values, std::span<double> out) const override;
+  /// Keys and values gathered from every rank (MPI_Allgatherv), then placed.
+  void gather_all(std::span<const Index> key, std::span<const double> values, int n_comp,
+                  std::span<double> out) const override;
   [[nodiscard]] int rank() const override { return rank_; }
   [[nodiscard]] int n_ranks() const override { return n_ranks_; }
 
  private:
+  /// Every rank's keys into keys_ and values into gathered_, in rank order.
+  void gather_items(std::span<const Index> key, std::span<const double> values, int n_comp) const;
   MPI_Comm comm_;
   int rank_, n_ranks_;
   /// Gather space, grown to the widest sum seen (the reduction calls are logically const).

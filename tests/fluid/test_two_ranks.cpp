@@ -10,6 +10,7 @@
 #include <barrier>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <thread>
 
 #include "box_mesh.hpp"
@@ -76,6 +77,9 @@ class InProcessComm final : public par::HaloExchange, public par::Reduction {
     std::vector<Index> order;
     par::sum_in_key_order(keys, all, out, order);
     shared_.sync.arrive_and_wait();
+  }
+  void gather_all(std::span<const Index>, std::span<const double>, int, std::span<double>) const override {
+    throw std::logic_error("gather_all is not used by the flow solver");
   }
   [[nodiscard]] int rank() const override { return rank_; }
   [[nodiscard]] int n_ranks() const override { return 2; }

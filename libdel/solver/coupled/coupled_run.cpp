@@ -34,6 +34,7 @@ CoupledRun::CoupledRun(const CoupledRunOptions& options, const flowrun::FlowRunO
       so_(structure),
       prov_(provenance),
       log_(log),
+      world_(flow.world ? *flow.world : one_rank_),
       plate_dt_(std::numeric_limits<double>::infinity()) {}
 
 CoupledRunSummary CoupledRun::run() {

@@ -23,6 +23,8 @@
 #include "libdel/io/history_writer.hpp"
 #include "libdel/motion/interior_motion.hpp"
 #include "libdel/parallel/comm.hpp"
+#include "libdel/parallel/world.hpp"
+#include "libdel/solver/flow/flow_domain.hpp"
 #include "libdel/solver/coupled/checkpoint.hpp"
 #include "libdel/solver/coupled/coupled_inputs.hpp"
 #include "libdel/solver/coupled/coupled_run.hpp"
@@ -78,7 +80,8 @@ class CoupledRun {
   void report_progress(Progress& progress) const;
 
   // ---- outputs.cpp ----
-  void record();  ///< one history row (and a state sample)
+  void record();          ///< one history row (and a state sample)
+  void write_snapshot();  ///< the flow gathered to rank 0 as the next snapshot
   void write_checkpoint_of(const CoupledState& s);
   void update_status(const std::string& state);
   void fail(const std::string& state, const std::string& message);  ///< closes history, status
@@ -90,6 +93,8 @@ class CoupledRun {
   const io::Provenance& prov_;
   const Log& log_;
   const Timer wall_;  ///< since the start of the run, for --max-wall
+  const par::World one_rank_;
+  const par::World& world_;  ///< fo_.world, else one rank: rank 0 writes the run folder
 
   // ---- open_folder ----
   CoupledInputs in_;
@@ -101,7 +106,7 @@ class CoupledRun {
   RunStatus status_;
 
   // ---- build_solvers ----
-  par::SingleRank comm_;
+  std::optional<flowrun::FlowDomain> dom_;  ///< this rank's flow nodes (the whole mesh on one rank)
   std::optional<fluid::FlowSolver> flow_;
   std::optional<solver::ExplicitPlate> plate_;  ///< none when rigid
   std::optional<WingInterface> wing_;
@@ -115,7 +120,8 @@ class CoupledRun {
   // ---- open_outputs ----
   std::vector<std::pair<std::string, const io::InputFile*>> inputs_;
   std::optional<io::HistoryWriter> history_;
-  std::optional<SnapshotWriter> snapshots_;
+  std::optional<SnapshotWriter> snapshots_;  ///< rank 0 only
+  long snapshot_count_ = 0;                  ///< snapshots written (every rank keeps count)
   double snapshot_interval_ = 0;
   std::optional<Amplitude> amplitude_;
   double output_seconds_ = 0;  ///< wall time of history, snapshots, checkpoints, status

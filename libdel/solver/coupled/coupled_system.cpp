@@ -7,23 +7,64 @@
 
 namespace del::coupled {
 
-CoupledSystem::CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma, MeshUpdate mesh_update)
+CoupledSystem::CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma, MeshUpdate mesh_update,
+                             const RankLayout& layout)
     : flow_(flow), parts_(parts), gamma_(gamma), mesh_update_(mesh_update) {
   const bool any = parts.plate || parts.dynamics || parts.wing || parts.motion;
   const bool all = parts.plate && parts.dynamics && parts.wing && parts.motion;
   DEL_CHECK(!any || all, "coupled system: give all of plate, dynamics, wing and motion, or none (rigid)");
-  x_ = flow.positions();
+  if (layout.local_to_global.empty()) {
+    x_ = flow.positions();
+    return;
+  }
+  DEL_CHECK(layout.x_global && static_cast<Index>(layout.local_to_global.size()) == flow.topology().n_nodes,
+            "internal error: coupled system: a partitioned flow needs the whole mesh and its local numbering");
+  x_ = *layout.x_global;
+  l2g_.assign(layout.local_to_global.begin(), layout.local_to_global.end());
+  if (parts.wing) {
+    const Index ns = parts.wing->n_surface();
+    for (Index l = 0; l < layout.n_owned; ++l)
+      if (l2g_[static_cast<std::size_t>(l)] < ns) {
+        surf_local_.push_back(l);
+        surf_global_.push_back(l2g_[static_cast<std::size_t>(l)]);
+      }
+    ws_.setZero(fluid::n_vars, ns);
+  }
+}
+
+const Points3& CoupledSystem::local_rows(const Points3& global, Points3& local) const {
+  if (l2g_.empty()) return global;
+  local.resize(static_cast<Eigen::Index>(l2g_.size()), 3);
+  for (std::size_t l = 0; l < l2g_.size(); ++l) local.row(static_cast<Eigen::Index>(l)) = global.row(l2g_[l]);
+  return local;
+}
+
+const fluid::State& CoupledSystem::surface_state() {
+  if (l2g_.empty()) return w_;
+  ws_items_.resize(surf_local_.size() * fluid::n_vars);
+  for (std::size_t i = 0; i < surf_local_.size(); ++i)
+    for (int c = 0; c < fluid::n_vars; ++c)
+      ws_items_[i * fluid::n_vars + static_cast<std::size_t>(c)] = w_(c, surf_local_[i]);
+  flow_.reduction().gather_all(surf_global_, ws_items_, fluid::n_vars,
+                               std::span<double>(ws_.data(), static_cast<std::size_t>(ws_.size())));
+  return ws_;
+}
+
+void CoupledSystem::refresh_ghosts() {
+  if (!l2g_.empty()) flow_.halo().exchange({w_.data(), fluid::n_vars, static_cast<Index>(w_.cols())});
 }
 
 void CoupledSystem::set_state(const CoupledState& s) {
-  DEL_REQUIRE(s.w.cols() == flow_.topology().n_nodes && s.x.rows() == s.w.cols(),
-              "coupled state of " << s.w.cols() << " nodes for a mesh of " << flow_.topology().n_nodes);
+  DEL_REQUIRE(s.w.cols() == flow_.topology().n_nodes && s.x.rows() == x_.rows(),
+              "coupled state of " << s.w.cols() << " flow nodes and " << s.x.rows() << " positions for a mesh of "
+                                  << flow_.topology().n_nodes << " and " << x_.rows());
   time_ = s.time;
   step_ = s.step;
   w_ = s.w;
   x_ = s.x;
   e_.air_work = s.air_work;
   if (rigid()) {
+    refresh_ghosts();
     start_ = s;
     return;
   }
@@ -35,7 +76,8 @@ void CoupledSystem::set_state(const CoupledState& s) {
   s_.time = s.time;
   parts_.motion->restore(s.motion);
   // The mesh as the flow last saw it: these positions with the last stage's velocity.
-  flow_.set_mesh(x_, parts_.motion->velocity());
+  flow_.set_mesh(local_rows(x_, xl_), local_rows(parts_.motion->velocity(), ul_));
+  refresh_ghosts();
   evaluate_forces(s_);
   e_.kinetic = parts_.dynamics->kinetic_energy(s_.v);
   start_ = state();
@@ -59,7 +101,7 @@ CoupledState CoupledSystem::state() const {
 void CoupledSystem::evaluate_forces(const corotational::PlateState& s) {
   {
     CpuScope t(timings_.coupling);
-    parts_.wing->aero_load(s.q, w_, gamma_, f_air_);
+    parts_.wing->aero_load(s.q, surface_state(), gamma_, f_air_);
   }
   CpuScope t(timings_.structure);
   e_.strain = parts_.dynamics->net_force(s.q, f_air_, force_);
@@ -88,6 +130,7 @@ void CoupledSystem::finish_step(double t0, double dt, double power0) {
   ++step_;
   e_.kinetic = parts_.dynamics->kinetic_energy(s_.v);
   e_.air_work += 0.5 * dt * (power0 + e_.air_power);  // trapezoid rule on the power at the step ends
+  refresh_ghosts();
 }
 
 void CoupledSystem::check_cells(const motion::VolumeReport& v, int stage, double t) {
@@ -97,7 +140,7 @@ void CoupledSystem::check_cells(const motion::VolumeReport& v, int stage, double
   os << "a fluid cell inverted at t = " << t << " s (step " << step_ + 1;
   if (stage > 0) os << ", stage " << stage;
   os << "): " << v.describe();
-  throw Error(Exit::compute, os.str());
+  throw CellInversion(os.str());
 }
 
 void CoupledSystem::move_mesh(int k, double tk, double t0, double dt) {
@@ -149,6 +192,7 @@ void CoupledSystem::step(double dt) {
     }
     time_ = t0 + dt;
     ++step_;
+    refresh_ghosts();
     return;
   }
   start_.q = s_.q;
@@ -186,7 +230,7 @@ void CoupledSystem::step(double dt) {
     move_mesh(k, tk, t0, dt);
     {
       CpuScope t(timings_.flow);
-      flow_.set_mesh(x_, u_);
+      flow_.set_mesh(local_rows(x_, xl_), local_rows(u_, ul_));
       flow_.stage_update(k, w_, dt);
     }
     evaluate_forces(s_);
@@ -228,7 +272,7 @@ void CoupledSystem::step_moving_once(double dt) {
   {
     CpuScope t(timings_.flow);
     flow_.begin_step(w_);
-    flow_.set_step_mesh(x_, u_, x_end_);
+    flow_.set_step_mesh(local_rows(x_, xl_), local_rows(u_, ul_), local_rows(x_end_, xl2_));
   }
   for (int k = 1; k <= 5; ++k) {
     {
@@ -247,7 +291,7 @@ void CoupledSystem::step_moving_once(double dt) {
   }
   {
     CpuScope t(timings_.flow);
-    flow_.end_step_mesh(x_end_, u_end_);
+    flow_.end_step_mesh(local_rows(x_end_, xl_), local_rows(u_end_, ul_));
   }
   x_ = x_end_;
   finish_step(t0, dt, power0);

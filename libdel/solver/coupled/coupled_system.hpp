@@ -20,7 +20,11 @@
 // run), which the test of docs/verification.md Coupled 1 checks bit for bit.
 #include <memory>
 #include <optional>
+#include <span>
+#include <string>
+#include <vector>
 
+#include "libdel/core/error.hpp"
 #include "libdel/fluid/flow_solver.hpp"
 #include "libdel/motion/interior_motion.hpp"
 #include "libdel/parallel/comm.hpp"
@@ -50,6 +54,24 @@ struct CoupledTimings {
   double flow = 0, motion = 0, structure = 0, coupling = 0;
 };
 
+/// A cell inverted in the mesh motion: found alike by every rank (the motion is replicated), so
+/// all ranks may save the last good state together.
+class CellInversion : public Error {
+ public:
+  explicit CellInversion(const std::string& what) : Error(Exit::compute, what) {}
+};
+
+/// Where the flow's nodes sit in the whole mesh when the flow runs on one rank's slab
+/// (libdel/parallel, docs/architecture.md "Parallel design"). The plate, the wing-surface nodes
+/// and the mesh motion are replicated on every rank on the whole mesh (the same arithmetic as the
+/// serial run, whatever the rank count); only the flow is partitioned, and it receives its local
+/// rows of the positions and velocities. Empty: the serial run (flow on the whole mesh).
+struct RankLayout {
+  std::span<const Index> local_to_global;  ///< the flow's local nodes in the whole mesh (empty: serial)
+  Index n_owned = 0;                       ///< owned local nodes (first)
+  const Points3* x_global = nullptr;       ///< the whole mesh's reference positions
+};
+
 class CoupledSystem {
  public:
   struct Parts {
@@ -60,11 +82,12 @@ class CoupledSystem {
   };
 
   /// `flow` has its mesh set to x_ref (fixed) on entry. In rigid mode `parts` is all null.
-  CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma, MeshUpdate mesh_update = MeshUpdate::stage);
+  CoupledSystem(fluid::FlowSolver& flow, const Parts& parts, double gamma, MeshUpdate mesh_update = MeshUpdate::stage,
+                const RankLayout& layout = {});
 
   [[nodiscard]] bool rigid() const { return parts_.dynamics == nullptr; }
 
-  /// Sets the state (start or restore). On a moving mesh the flow sees x with the motion's last
+  /// Sets the state (start or restore): w of the flow's (local) nodes, x of the whole mesh. On a moving mesh the flow sees x with the motion's last
   /// stage velocity, as it did when the state was saved.
   void set_state(const CoupledState& s);
   [[nodiscard]] CoupledState state() const;
@@ -80,6 +103,7 @@ class CoupledSystem {
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] long step_count() const { return step_; }
   [[nodiscard]] const fluid::State& flow_state() const { return w_; }
+  /// Positions of the whole mesh (every rank holds them all).
   [[nodiscard]] const Points3& positions() const { return x_; }
   [[nodiscard]] const corotational::PlateState& plate_state() const { return s_; }
   [[nodiscard]] const CoupledEnergies& energies() const { return e_; }
@@ -99,6 +123,13 @@ class CoupledSystem {
   void finish_step(double t0, double dt, double power0);
   /// Throws the exit-1 error of an inverted cell (v not ok); records v as the last check.
   void check_cells(const motion::VolumeReport& v, int stage, double t);
+  /// The flow's rows of whole-mesh positions/velocities (the arrays themselves when serial).
+  const Points3& local_rows(const Points3& global, Points3& local) const;
+  /// The flow state at the wing-surface nodes (rows 0..n_surface-1 of the whole mesh): w_ itself
+  /// when serial, else gathered from the ranks owning them (copies, no arithmetic).
+  const fluid::State& surface_state();
+  /// Refreshes w_'s ghost nodes (the outputs read them; nothing to do on one rank).
+  void refresh_ghosts();
 
   fluid::FlowSolver& flow_;
   Parts parts_;
@@ -116,6 +147,11 @@ class CoupledSystem {
   Eigen::VectorXd f_air_, force_;  // load and net force of the current state
   Eigen::VectorXd a0_, q_mesh_;    // step start's acceleration; the stage's mesh displacement
   Points3 u_, x_end_, u_end_;      // stage mesh velocity; the step's end positions and velocity
+  // Partitioned flow: local node numbers, the owned wing-surface nodes (local, global), work arrays.
+  std::vector<Index> l2g_, surf_local_, surf_global_;
+  mutable Points3 xl_, ul_, xl2_;
+  fluid::State ws_;
+  std::vector<double> ws_items_;
 };
 
 }  // namespace del::coupled

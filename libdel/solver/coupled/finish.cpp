@@ -21,9 +21,11 @@ void CoupledRun::finish() {
   at.step = sys_->step_count();
   at.residual = flow_->residual_rms();
   at.status = "end-time";
-  write_flow_file((run_ / "flow.h5").string(), prov_, *in_.mesh_file, in_.wing_file.get(), final_mesh,
-                  sys_->flow_state(), c, in_.reference, at,
-                  flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference));
+  const auto coefficients = flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference);
+  const fluid::State w = dom_->gather(sys_->flow_state());  // collective; rank 0 writes
+  if (world_.root())
+    write_flow_file((run_ / "flow.h5").string(), prov_, *in_.mesh_file, in_.wing_file.get(), final_mesh, w, c,
+                    in_.reference, at, coefficients);
   history_.reset();  // flushes and closes: the run folder is complete for its readers
   sum_.output_seconds = output_seconds_;
   sum_.status = "finished";

@@ -12,8 +12,9 @@ void CoupledRun::initial_state() {
   if (resume_from_) {
     s0 = resume_from_->state;
     DEL_REQUIRE(s0.w.cols() == n, resume_from_->path << ": " << s0.w.cols() << " nodes, the mesh has " << n);
+    s0.w = dom_->scatter(s0.w);  // checkpoints are in global numbering: any rank count resumes
   } else {
-    s0.w = std::move(*start_w_);
+    s0.w = dom_->scatter(*start_w_);
     start_w_.reset();
     s0.x = in_.mesh.x;
     if (!o_.rigid) {
@@ -21,7 +22,7 @@ void CoupledRun::initial_state() {
       s0.q = Eigen::VectorXd::Zero(plate_mesh.n_dofs());
       s0.v = solver::mode_kick(in_.modes, in_.kick_mode, plate_mesh, so_.kick_velocity, o_.modes);
       s0.motion = mesh_motion_->state();
-      log_.note(solver::kick_note(in_.modes, in_.kick_mode, so_.kick_velocity));
+      if (world_.root()) log_.note(solver::kick_note(in_.modes, in_.kick_mode, so_.kick_velocity));
     }
   }
   sys_->set_state(s0);

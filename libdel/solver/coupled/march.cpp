@@ -30,7 +30,10 @@ void CoupledRun::advance(double dt) {
   try {
     sys_->step(dt);
   } catch (const Error& e) {
+    // Every rank finds an inverted cell alike (the motion is replicated) and saves together; a
+    // failure of one rank's flow goes to the program, which stops every rank (exit 1).
     if (e.code() != Exit::compute) throw;
+    if (world_.size() > 1 && !dynamic_cast<const CellInversion*>(&e)) throw;
     write_checkpoint_of(sys_->step_start());
     fail("failed", e.what());
     DEL_FAIL(compute, e.what() << "\nlast good state (t = " << sys_->step_start().time << " s, step "
@@ -54,7 +57,7 @@ void CoupledRun::report_progress(Progress& progress) const {
 }
 
 void CoupledRun::march() {
-  {
+  if (world_.root()) {
     const auto& c = in_.conditions;
     std::ostringstream os;
     os << (o_.rigid ? "rigid-wing" : "coupled") << " run: " << sum_.n_nodes << " nodes, " << sum_.n_tets
@@ -73,33 +76,40 @@ void CoupledRun::march() {
     advance(next_step_size());
     const Timer t_out;
     record();
-    if (snapshots_ && sys_->time() >= static_cast<double>(snapshots_->count()) * snapshot_interval_ - 1e-12 * period_)
-      snapshots_->write(sys_->time(), sys_->positions(), sys_->flow_state());
+    if (o_.snapshots_per_cycle > 0 &&
+        sys_->time() >= static_cast<double>(snapshot_count_) * snapshot_interval_ - 1e-12 * period_)
+      write_snapshot();
     output_seconds_ += t_out.seconds();
     last_step_wall_ = march.seconds() - t_step;
     wall_per_step_ = wall_per_step_ == 0 ? last_step_wall_ : 0.9 * wall_per_step_ + 0.1 * last_step_wall_;
     const long steps_done = sys_->step_count() - step0_;
-    if (march.seconds() - last_status >= o_.status_seconds) {
+    if (world_.root() && march.seconds() - last_status >= o_.status_seconds) {
       const Timer t;
       update_status("running");
       last_status = march.seconds();
       output_seconds_ += t.seconds();
     }
-    report_progress(progress);
+    if (world_.root()) report_progress(progress);
     // Stop on purpose at the end of this step: a signal, or too little wall time for one more step.
-    if (signals.received()) stop_reason_ = "signal " + std::to_string(signals.received());
-    if (o_.max_wall > 0 && wall_.seconds() + 2.0 * last_step_wall_ + 5.0 > o_.max_wall && !done())
+    // On several ranks each rank's clocks and signals may differ: the decisions are agreed (max).
+    const auto& agree = dom_->reduction();
+    const double signal = agree.max(static_cast<double>(signals.received()));
+    if (signal > 0) stop_reason_ = "signal " + std::to_string(static_cast<int>(signal));
+    const bool wall_left = o_.max_wall > 0 && wall_.seconds() + 2.0 * last_step_wall_ + 5.0 > o_.max_wall;
+    if (agree.max(wall_left ? 1.0 : 0.0) > 0 && !done())
       stop_reason_ = "--max-wall " + std::to_string(o_.max_wall) + " s reached";
     if (!stop_reason_.empty() && !done()) break;
     stop_reason_.clear();
     const bool by_steps = o_.checkpoint_every > 0 && steps_done % o_.checkpoint_every == 0;
-    const bool by_wall = o_.checkpoint_minutes > 0 && march.seconds() - last_ckpt >= 60.0 * o_.checkpoint_minutes;
+    const bool by_wall =
+        agree.max(o_.checkpoint_minutes > 0 && march.seconds() - last_ckpt >= 60.0 * o_.checkpoint_minutes ? 1.0
+                                                                                                           : 0.0) > 0;
     if ((by_steps || by_wall) && !done()) {
       write_checkpoint_of(sys_->state());
       last_ckpt = march.seconds();
     }
   }
-  if (stop_reason_.empty()) progress.finish();
+  if (stop_reason_.empty() && world_.root()) progress.finish();
   sum_.seconds = march.seconds();
   sum_.steps = sys_->step_count();
   sum_.steps_this_run = sys_->step_count() - step0_;

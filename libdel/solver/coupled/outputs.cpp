@@ -38,7 +38,9 @@ void CoupledRun::open_outputs() {
   const auto& c = in_.conditions;
   const Index n = static_cast<Index>(in_.mesh.x.rows());
   inputs_ = {{"mesh", in_.mesh_file.get()}, {"wing", in_.wing_file.get()}, {"modes", in_.modes_file.get()}};
-  if (resume_from_) {
+  if (!world_.root()) {
+    // Rank 0 writes the outputs; the others keep the counts the march and checkpoints need.
+  } else if (resume_from_) {
     history_.emplace(io::HistoryWriter::resume(hist_path_, static_cast<std::size_t>(resume_from_->extras.series_rows),
                                                static_cast<std::size_t>(resume_from_->extras.state_rows)));
   } else {
@@ -59,11 +61,12 @@ void CoupledRun::open_outputs() {
   sc.gamma = c.gamma;
   sc.p_inf = c.pressure();
   sc.q_inf = c.dynamic_pressure();
-  if (o_.snapshots_per_cycle > 0) {
+  if (o_.snapshots_per_cycle > 0 && world_.root()) {
     snapshots_.emplace(sc);
     if (resume_from_)
       snapshots_->resume(resume_from_->extras.snapshots, snapshot_times(o_.run_dir, resume_from_->extras.snapshots));
   }
+  snapshot_count_ = resume_from_ ? resume_from_->extras.snapshots : 0;
   snapshot_interval_ = o_.snapshots_per_cycle > 0 ? period_ / o_.snapshots_per_cycle : 0;
   amplitude_.emplace(period_);
 
@@ -72,8 +75,14 @@ void CoupledRun::open_outputs() {
   sum_.steady_flow = steady_flow_;
   if (!resume_from_) {
     record();  // row 0: the start
-    if (snapshots_) snapshots_->write(sys_->time(), sys_->positions(), sys_->flow_state());
+    if (o_.snapshots_per_cycle > 0) write_snapshot();
   }
+}
+
+void CoupledRun::write_snapshot() {
+  const fluid::State w = dom_->gather(sys_->flow_state());  // collective
+  ++snapshot_count_;
+  if (snapshots_) snapshots_->write(sys_->time(), sys_->positions(), w);
 }
 
 void CoupledRun::record() {
@@ -107,8 +116,8 @@ void CoupledRun::record() {
                         v.min_ratio,
                         v.min_quality,
                         flow_->residual_rms()};
-  history_->add_series(row);
-  if (!o_.rigid && sys_->step_count() % o_.state_every == 0)
+  if (history_) history_->add_series(row);
+  if (history_ && !o_.rigid && sys_->step_count() % o_.state_every == 0)
     history_->add_state(sys_->time(), std::span<const double>(st.q.data(), static_cast<std::size_t>(st.q.size())),
                         std::span<const double>(st.v.data(), static_cast<std::size_t>(st.v.size())));
   amplitude_->add(sys_->time(), tip.plunge);
@@ -117,20 +126,25 @@ void CoupledRun::record() {
 
 void CoupledRun::write_checkpoint_of(const CoupledState& s) {
   const Timer t;
+  // After a failed step `s` is the step's start, whose row is the last one written: the counts hold.
+  DEL_CHECK(s.step == sys_->step_count(), "checkpoint of step " << s.step << " at step " << sys_->step_count());
+  // In global numbering (the flow gathered to rank 0), so any rank count resumes it.
+  CoupledState global = s;
+  global.w = dom_->gather(s.w);  // collective
+  if (!history_) return;         // rank 0 writes
   history_->flush();
   CheckpointExtras ex;
   ex.series_rows = static_cast<long>(history_->series_rows());
   ex.state_rows = static_cast<long>(history_->state_rows());
-  ex.snapshots = snapshots_ ? snapshots_->count() : 0;
+  ex.snapshots = snapshot_count_;
   ex.fingerprint = in_.fingerprint;
-  // After a failed step `s` is the step's start, whose row is the last one written: the counts hold.
-  DEL_CHECK(s.step == sys_->step_count(), "checkpoint of step " << s.step << " at step " << sys_->step_count());
-  sum_.checkpoint = write_checkpoint(ckpt_dir_, s, ex, prov_, inputs_, o_.keep_checkpoints);
+  sum_.checkpoint = write_checkpoint(ckpt_dir_, global, ex, prov_, inputs_, o_.keep_checkpoints);
   status_.checkpoint = sum_.checkpoint;
   output_seconds_ += t.seconds();
 }
 
 void CoupledRun::update_status(const std::string& state) {
+  if (!world_.root()) return;
   status_.state = state;
   status_.step = sys_->step_count();
   status_.time = sys_->time();

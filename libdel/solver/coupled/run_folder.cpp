@@ -60,15 +60,20 @@ void CoupledRun::open_folder() {
   }
   if (!resume_from_ && !o_.start_flow.empty()) start_w_ = read_start_flow(o_.start_flow, in_);
 
-  // The start-up flow may take a while: the run folder is now ours.
-  fs::create_directories(run_);
+  // The start-up flow may take a while: the run folder is now ours (rank 0 writes it, once every
+  // rank has checked it).
+  world_.barrier();
   status_.root_chord = in_.root_chord;
-  status_.state = "starting";
-  write_status(status_path_, status_);
+  if (world_.root()) {
+    fs::create_directories(run_);
+    status_.state = "starting";
+    write_status(status_path_, status_);
+  }
   if (!resume_from_ && !start_w_) {
     status_.state = "steady";
-    write_status(status_path_, status_);
-    steady_flow_ = compute_steady_flow(o_, fo_, prov_, log_);
+    if (world_.root()) write_status(status_path_, status_);
+    steady_flow_ = compute_steady_flow(o_, fo_, prov_, log_);  // on every rank, rank 0 writes it
+    world_.barrier();
     start_w_ = read_start_flow(steady_flow_, in_);
   }
 }

@@ -17,9 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 
 DelrunResult run_coupled_mode(DelrunOptions& d, const io::Provenance& prov, const Log& log) {
-  DEL_REQUIRE(!d.flow.world || d.flow.world->size() == 1,
-              "delrun: the coupled run (and --rigid) runs on one rank in this version; the flow runs (--steady, "
-              "time-accurate) run on any number of ranks");
   auto& co = d.coupled;
   co.mesh = d.inputs[0];
   co.wing = d.inputs[1];
