@@ -1,6 +1,7 @@
 // World: the MPI session and communicator behind an interface without <mpi.h>.
 #include "libdel/parallel/world.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "libdel/core/error.hpp"
@@ -22,6 +23,15 @@ bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
     if (std::getenv(v)) return true;
   return false;
+}
+
+long injected_failure_step(int rank) {
+  const char* v = std::getenv("DEL_TEST_FAIL_AT");
+  if (!v) return -1;
+  int r = -1;
+  long k = -1;
+  if (std::sscanf(v, "%d:%ld", &r, &k) != 2 || r != rank) return -1;
+  return k;
 }
 
 World::World(int& argc, char**& argv) {

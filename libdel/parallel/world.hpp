@@ -53,4 +53,8 @@ class World {
 /// Whether the program was started by an MPI launcher (its environment variables).
 [[nodiscard]] bool launched_by_mpi();
 
+/// Test hook: the step at which DEL_TEST_FAIL_AT=RANK:STEP makes rank `rank` throw (as a rank
+/// whose flow goes bad inside a stage would), or -1. The tests of a failing rank use it.
+[[nodiscard]] long injected_failure_step(int rank);
+
 }  // namespace del::par

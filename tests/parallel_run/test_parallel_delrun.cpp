@@ -1,9 +1,10 @@
 // delrun under mpiexec as a user runs it, against the serial run: the FX-35 tiny chain's steady
-// flow and time-accurate flow on 2, 3 and 4 ranks with one and four ghost layers (partitions made
-// on the fly and by `partition`) must give the serial history.h5 series and final state bit for
-// bit (compared with ==, no tolerance); a run written on 3 ranks continues on 1 and 2 to the
-// uninterrupted serial run's bits; a partition of another mesh or rank count is refused (exit 3,
-// naming both); a rank that fails mid-run stops every rank at once (exit 1, no hang).
+// flow, time-accurate flow, rigid-wing run and coupled run on 2, 3 and 4 ranks with one and four
+// ghost layers (partitions made on the fly and by `partition`) must give the serial history.h5
+// series and final state bit for bit (compared with ==, no tolerance); a run written on 3 ranks
+// continues on 1 and 2 to the uninterrupted serial run's bits; a partition of another mesh or
+// rank count is refused (exit 3, naming both); a rank that fails mid-run stops every rank at once
+// (exit 1, no hang) and the newest checkpoint resumes.
 #include <boost/test/unit_test.hpp>
 
 #include <chrono>
@@ -27,10 +28,15 @@ const std::string mpi = std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN
 
 struct Chain {
   del::test::TempDir dir{"parallel"};
-  std::string wing = dir.file("wing.h5"), mesh = dir.file("mesh.h5"), other_mesh = dir.file("other.h5");
+  std::string wing = dir.file("wing.h5"), mesh = dir.file("mesh.h5"), other_mesh = dir.file("other.h5"),
+              modes = dir.file("modes.h5"), start = dir.file("start/flow.h5");
   Chain() {
     require(bin + "/wingmesh " DEL_SOURCE_DIR "/data/wings/fx35-tdt.toml --resolution tiny -q -o " + wing);
     require(bin + "/advfront " + wing + " --resolution tiny -q -o " + mesh);
+    require(bin + "/modes " + wing + " -q -o " + modes);
+    // The coupled runs' start flow (a short steady start-up is enough for a test of the bits).
+    require(bin + "/delrun " + mesh + " " + wing + " --steady --mach 0.93 --density 0.08 --max-steps 40 -q -o " +
+            dir.file("start"));
     require(bin + "/advfront " + wing + " --resolution tiny -q -o " + other_mesh);
     for (const char* p : {"2x4", "3x1", "4x4", "4x1"}) {
       const std::string n(1, p[0]), l(1, p[2]);
@@ -60,6 +66,13 @@ void require_identical(const std::string& serial, const std::string& parallel, c
   BOOST_TEST(hs == hp, what << ": history.h5 /series differs from the serial run's");
   const auto ws = dataset(serial + "/flow.h5", "flow/W"), wp = dataset(parallel + "/flow.h5", "flow/W");
   BOOST_TEST(ws == wp, what << ": flow.h5 /flow/W differs from the serial run's");
+}
+
+/// The coupled runs' plate states (history.h5 /state) and final checkpoints are the same bits too.
+void require_identical_coupled(const std::string& serial, const std::string& parallel, const std::string& what) {
+  require_identical(serial, parallel, what);
+  for (const char* d : {"state/displacement", "state/velocity"})
+    BOOST_TEST(dataset(serial + "/history.h5", d) == dataset(parallel + "/history.h5", d), what << ": " << d);
 }
 
 const std::string steady = " --steady --mach 0.93 --density 0.08 --max-steps 40 -q ";
@@ -104,6 +117,57 @@ BOOST_AUTO_TEST_CASE(steady_and_time_accurate_flow_equal_serial_bit_for_bit) {
     BOOST_REQUIRE(run_program(launcher + flow + " --restart " + cont + "/flow.h5" + half + "20 -o " + cont) == 0);
     require_identical(t, cont, "3 ranks then " + std::to_string(m));
   }
+}
+
+BOOST_AUTO_TEST_CASE(coupled_and_rigid_runs_equal_serial_bit_for_bit) {
+  const Chain& c = chain();
+  const std::string run = bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes +
+                          " --mach 0.93 --density 0.08 --start-flow " + c.start + " --state-every 2 -q --no-plot ";
+  const std::string s = c.dir.file("coupled-1");
+  BOOST_REQUIRE(run_program(run + "--max-steps 24 -o " + s) == 0);
+  struct Case {
+    int ranks;
+    std::string partition;
+  };
+  for (const Case& k : {Case{2, ""}, Case{3, "3x1"}, Case{4, "4x4"}}) {
+    const std::string name = "coupled-" + std::to_string(k.ranks) + "-" + (k.partition.empty() ? "fly" : k.partition);
+    const std::string opt = k.partition.empty() ? "" : "--partition " + c.part(k.partition) + " ";
+    BOOST_REQUIRE(
+        run_program(mpi + std::to_string(k.ranks) + " " + run + opt + "--max-steps 24 -o " + c.dir.file(name)) == 0);
+    require_identical_coupled(s, c.dir.file(name), name);
+  }
+  const std::string r1 = c.dir.file("rigid-1"), r2 = c.dir.file("rigid-2");
+  BOOST_REQUIRE(run_program(run + "--rigid --max-steps 15 -o " + r1) == 0);
+  BOOST_REQUIRE(run_program(mpi + "2 " + run + "--rigid --max-steps 15 --partition " + c.part("2x4") + " -o " + r2) ==
+                0);
+  require_identical(r1, r2, "rigid, 2 ranks, 4 ghost layers");
+
+  // Checkpoint on 3 ranks (step 12), resumed on 1 and on 2: the uninterrupted serial run's bits.
+  const std::string half = c.dir.file("coupled-3-half");
+  BOOST_REQUIRE(run_program(mpi + "3 " + run + "--max-steps 12 -o " + half) == 0);
+  for (int m : {1, 2}) {
+    const std::string cont = c.dir.file("coupled-3-then-" + std::to_string(m));
+    fs::copy(half, cont, fs::copy_options::recursive);
+    const std::string launcher = m == 1 ? "" : mpi + std::to_string(m) + " ";
+    BOOST_REQUIRE(run_program(launcher + run + "--max-steps 24 --resume -o " + cont) == 0);
+    require_identical_coupled(s, cont, "coupled on 3 ranks, resumed on " + std::to_string(m));
+  }
+
+  // Rank 1 fails at step 10 (checkpoints every 4 steps): every rank stops at once with exit 1,
+  // and the newest checkpoint (step 8) resumes to the serial run's bits.
+  const std::string failed = c.dir.file("coupled-fail");
+  std::string err;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = run_program("env DEL_TEST_FAIL_AT=1:10 " + mpi + "2 -x DEL_TEST_FAIL_AT " + run +
+                                 "--max-steps 24 --checkpoint-every 4 -o " + failed,
+                             &err);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BOOST_TEST(rc == 1, err);
+  BOOST_TEST(err.find("rank 1 of 2: failure injected") != std::string::npos, err);
+  BOOST_TEST(seconds < 60.0);
+  BOOST_TEST(fs::exists(fs::path(failed) / "checkpoints" / "ckpt-0000000008.h5"));
+  BOOST_REQUIRE(run_program(mpi + "2 " + run + "--max-steps 24 --resume -o " + failed) == 0);
+  require_identical_coupled(s, failed, "coupled after a failed rank, resumed");
 }
 
 BOOST_AUTO_TEST_CASE(partition_of_another_mesh_or_rank_count_is_refused) {

@@ -128,6 +128,7 @@ class CoupledRun {
 
   // ---- march ----
   long step0_ = 0;
+  long fail_step_ = -1;  ///< test hook (par::injected_failure_step)
   double dt_last_ = 0, cl_last_ = 0, wall_per_step_ = 0, last_step_wall_ = 0;
   std::string stop_reason_;
   CoupledRunSummary sum_;

@@ -28,6 +28,8 @@ double CoupledRun::next_step_size() {
 
 void CoupledRun::advance(double dt) {
   try {
+    if (sys_->step_count() + 1 == fail_step_)
+      DEL_FAIL(compute, "failure injected by DEL_TEST_FAIL_AT at step " << fail_step_ << " on rank " << world_.rank());
     sys_->step(dt);
   } catch (const Error& e) {
     // Every rank finds an inverted cell alike (the motion is replicated) and saves together; a
@@ -68,6 +70,7 @@ void CoupledRun::march() {
   }
   const solver::StopOnSignal signals;
   step0_ = sys_->step_count();
+  fail_step_ = par::injected_failure_step(world_.rank());
   Progress progress(log_, o_.rigid ? "rigid-wing run" : "coupled run", end_time_, sys_->time());
   const Timer march;
   double last_status = -1e300, last_ckpt = march.seconds();

@@ -1,8 +1,6 @@
 #include "libdel/solver/flow/flow_run.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -16,20 +14,6 @@
 
 namespace del::flowrun {
 namespace fs = std::filesystem;
-
-namespace {
-
-/// The step at which DEL_TEST_FAIL_AT=RANK:STEP makes rank `rank` fail, or -1.
-long injected_failure_step(int rank) {
-  const char* v = std::getenv("DEL_TEST_FAIL_AT");
-  if (!v) return -1;
-  int r = -1;
-  long k = -1;
-  if (std::sscanf(v, "%d:%ld", &r, &k) != 2 || r != rank) return -1;
-  return k;
-}
-
-}  // namespace
 
 FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov, const Log& log) {
   // Everything is read and checked before the run folder is touched.
@@ -138,7 +122,7 @@ FlowRunSummary run_flow_case(const FlowRunOptions& o, const io::Provenance& prov
   // A restarted steady run that already met its drop stops at once.
   // Test hook (DEL_TEST_FAIL_AT=RANK:STEP): that rank throws at that step, as a rank whose state
   // goes bad inside a stage would; the program must then stop every rank with exit 1.
-  const long fail_step = injected_failure_step(world.rank());
+  const long fail_step = par::injected_failure_step(world.rank());
   bool agreed_failure = false;  // every rank failed the same check (several ranks may then save together)
   while (!done()) {
     w_good = w;
