@@ -52,7 +52,7 @@ BOOST_AUTO_TEST_CASE(partition_program_and_lineage) {
     (void)del::par::read_partition(pf, &o, 2);
     BOOST_FAIL("a partition of another mesh was accepted");
   } catch (const del::Error& e) {
-    BOOST_TEST(std::string(e.what()).find("rerun: partition MESH --parts 2") != std::string::npos, e.what());
+    BOOST_TEST(std::string(e.what()).find("rerun: partition " + other + " --parts 2") != std::string::npos, e.what());
   }
   try {
     (void)del::par::read_partition(pf, &m, 4);
