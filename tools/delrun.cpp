@@ -97,13 +97,13 @@ int main(int argc, char** argv) {
       const auto result = del::delrun::run_delrun(cl.run, ctx.provenance, ctx.log);
       if (world.root()) draw_plots(cl, result, ctx.log);
     } catch (const del::Error& e) {
-      // Bad input is found by every rank alike before the run starts: each exits with it. Any
-      // other failure may be one rank's alone while the others wait for it in an exchange:
-      // print it, then stop every rank (exit 1 from the launcher), never a hang.
-      if (world.size() == 1 || e.code() == del::Exit::bad_input || e.code() == del::Exit::usage) throw;
+      // On several ranks a failure may be one rank's alone while the others wait for it in an
+      // exchange: print it, then stop every rank with its exit status, never a hang (bad input,
+      // found by every rank alike, is printed by each).
+      if (world.size() == 1) throw;
       ctx.log.error("rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ": " + e.what() +
                     " (stopping every rank)");
-      world.abort(static_cast<int>(e.code() == del::Exit::stopped ? del::Exit::stopped : del::Exit::compute));
+      world.abort(static_cast<int>(e.code()));
     } catch (const std::exception& e) {
       if (world.size() == 1) throw;
       ctx.log.error("rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ": " + e.what() +

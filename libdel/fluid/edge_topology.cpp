@@ -58,6 +58,9 @@ EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const Bound
       numbering.face_global.empty() || numbering.face_global.size() == faces.tag.size(),
       "local mesh: " << numbering.face_global.size() << " global face numbers for " << faces.tag.size() << " faces");
   t.node_global.assign(numbering.node_global.begin(), numbering.node_global.end());
+  DEL_REQUIRE(numbering.ghost_layers >= 1 && numbering.ghost_layers <= 8,
+              "local mesh: " << numbering.ghost_layers << " ghost layers (1 to 8)");
+  t.ghost_layers = numbering.ghost_layers;
 
   // Cells, positively oriented (swap two nodes of a negative one).
   t.tet = tets;

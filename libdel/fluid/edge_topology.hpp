@@ -46,6 +46,10 @@ struct LocalNumbering {
   Index n_owned = -1;                  ///< -1: every node owned
   std::span<const Index> node_global;  ///< n_nodes global numbers, or empty (identity)
   std::span<const Index> face_global;  ///< per BoundaryFaces row, or empty (identity)
+  /// Ghost layers the exchange refreshes whose cells are all present (every local cell kept):
+  /// the solver then computes on the inner layers itself and exchanges less (flow_solver.hpp).
+  /// 1: the fluid contract (cells touching owned nodes), an exchange before every use.
+  int ghost_layers = 1;
 };
 
 struct EdgeTopology {
@@ -53,6 +57,7 @@ struct EdgeTopology {
   /// Nodes 0..n_owned-1 are owned by this rank, the rest are ghosts (docs/architecture.md: owned
   /// first, ghosts appended). Serial: n_owned = n_nodes. Norms and reductions count owned only.
   Index n_owned = 0;
+  int ghost_layers = 1;  ///< LocalNumbering::ghost_layers
   /// Global number of every local node (empty in serial: the identity).
   std::vector<Index> node_global;
   IndexRows<2> edge;                 ///< n_e x 2, global(edge(e,0)) < global(edge(e,1)), sorted by them

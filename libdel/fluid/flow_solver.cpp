@@ -1,6 +1,7 @@
 // Five-stage Runge-Kutta driver: stage residuals, consistent-mass Jacobi solves, time steps.
 #include "libdel/fluid/flow_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "libdel/core/cpu_timer.hpp"
@@ -186,9 +187,20 @@ void FlowSolver::solve_mass_and_update(const State& rhs, double scale, State& w)
       ap[5 * i + c] = 0.0;
     }
   const bool constrain = opt_.wall_projection;
+  // Ghost layers on which x holds (the serial bits): the right-hand side holds on L - 1 of the L
+  // layers (the residual reaches one layer beyond its inputs, which are refreshed on all L), and
+  // each sweep loses one. The final update needs the owned nodes only, so sweep s needs x on
+  // sweeps - s + 1 layers: x is refreshed only when it holds on fewer. One layer: before every
+  // sweep; four layers and three sweeps: never.
+  const int layers = topo_.ghost_layers;
+  int x_depth = layers - 1;
   for (int s = 1; s <= sweeps; ++s) {
     if (constrain) constrain_increment(walls_, dw_);
-    halo_.exchange(field(dw_));
+    if (x_depth < sweeps - s + 1) {
+      halo_.exchange(field(dw_));
+      x_depth = layers;
+    }
+    x_depth = std::min(x_depth - 1, layers - 1);
     mass_defect(topo_, mass, dw_, tmp_);
     if (s < sweeps) {
       for (Index i = 0; i < n; ++i)

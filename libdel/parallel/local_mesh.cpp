@@ -77,7 +77,20 @@ LocalMesh build_local_mesh(const Points3& nodes, const Tets& tets, const Tris& f
   DEL_REQUIRE(kept_touching == touching, "local mesh: " << touching << " tets touch the owned nodes but the part holds "
                                                         << kept_touching << " of them (partition of another mesh?)");
 
-  // Boundary faces: all three nodes local, and (touching_owned) one of them owned.
+  // Boundary faces: all three nodes local, a face of a kept tet (with all_local a face may have
+  // its nodes on the rank but its tet not), and (touching_owned) one of its nodes owned.
+  std::vector<std::array<Index, 3>> tet_faces;
+  tet_faces.reserve(4 * static_cast<std::size_t>(m.tets.rows()));
+  for (Eigen::Index t = 0; t < m.tets.rows(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<Index, 3> v{};
+      int k = 0;
+      for (int a = 0; a < 4; ++a)
+        if (a != skip) v[static_cast<std::size_t>(k++)] = m.tets(t, a);
+      std::sort(v.begin(), v.end());
+      tet_faces.push_back(v);
+    }
+  std::sort(tet_faces.begin(), tet_faces.end());
   std::vector<std::array<Index, 3>> tri;
   for (Eigen::Index f = 0; f < faces.rows(); ++f) {
     Index loc[3];
@@ -89,6 +102,9 @@ LocalMesh build_local_mesh(const Points3& nodes, const Tets& tets, const Tris& f
       complete = complete && loc[a] >= 0;
     }
     if (!complete || !wanted(loc, 3)) continue;
+    std::array<Index, 3> key{loc[0], loc[1], loc[2]};
+    std::sort(key.begin(), key.end());
+    if (!std::binary_search(tet_faces.begin(), tet_faces.end(), key)) continue;
     tri.push_back({loc[0], loc[1], loc[2]});
     m.face_tag.push_back(face_tag[static_cast<std::size_t>(f)]);
     m.face_global.push_back(static_cast<Index>(f));

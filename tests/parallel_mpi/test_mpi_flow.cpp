@@ -159,11 +159,14 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       int layers;
       par::LocalCells cells;
       const char* name;
+      bool solver_told = false;  ///< the solver knows the layers (computes on them, exchanges less)
     };
     for (const Setup& setup : {Setup{1, par::LocalCells::touching_owned, "1 ghost layer, cells touching owned nodes"},
                                Setup{2, par::LocalCells::all_local, "2 ghost layers, all local cells"},
                                Setup{4, par::LocalCells::touching_owned, "4 ghost layers, cells touching owned nodes"},
-                               Setup{4, par::LocalCells::all_local, "4 ghost layers, all local cells"}}) {
+                               Setup{4, par::LocalCells::all_local, "4 ghost layers, all local cells"},
+                               Setup{4, par::LocalCells::all_local, "4 ghost layers, fewer exchanges", true},
+                               Setup{2, par::LocalCells::all_local, "2 ghost layers, fewer exchanges", true}}) {
       const par::Partition p = par::partition_slabs(box.x, box.tet, comm.size(), setup.layers);
       const par::RankPart& part = p.ranks[static_cast<std::size_t>(me)];
       const par::LocalMesh m = par::build_local_mesh(box.x, box.tet, box.face, box.tag, part, setup.cells);
@@ -172,7 +175,7 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       const BoundaryFaces local_faces = faces_of(m.faces, m.face_tag);
       par::MpiHalo mpi_halo(comm, part, 5);
       TimedHalo halo(mpi_halo);
-      const LocalNumbering numbering{m.n_owned, m.local_to_global, m.face_global};
+      const LocalNumbering numbering{m.n_owned, m.local_to_global, m.face_global, setup.solver_told ? setup.layers : 1};
       const Run par_run = run(m.x, m.tets, local_faces, numbering, halo, reduce, moving);
 
       double worst = 0.0;
@@ -210,6 +213,12 @@ void del::test::run_mpi_test(const del::test::MpiTest& t) {
       check(reduce.min(par_run.rms) == reduce.max(par_run.rms),
             mesh_kind + ", " + setup.name + ": residual norm identical on all ranks");
       check(par_run.rms == serial.rms, mesh_kind + ", " + setup.name + ": residual norm equals the serial one");
+      // Four layers absorb a stage's reach after the state's exchange (dissipation 2 with the
+      // Laplacian refreshed, 3 Jacobi sweeps): per step the state before each of the 5 stages and
+      // the time step (and the step's start on a moving mesh), the Laplacian and the sensor in
+      // stages 1-2, no sweep exchange; one layer needs 25 per step.
+      if (setup.solver_told && setup.layers == 4)
+        check(halo.calls == (moving ? 11 : 10) * steps, mesh_kind + ", 4 layers: 10 exchanges per step (11 moving)");
 
       // Negative control: the same local mesh with ghosts never refreshed must differ visibly.
       // It runs with the serial time steps and no collective call, so a rank whose stale

@@ -43,7 +43,11 @@ FlowDomain make_flow_domain(const par::World& world, FlowMesh global, const io::
                                                                           << " has " << p.owner.size() << " nodes but "
                                                                           << mesh_file.path() << " has " << d.n_global);
   const par::RankPart& part = p.ranks[static_cast<std::size_t>(world.rank())];
-  const par::LocalMesh m = par::build_local_mesh(global.x, global.tets, global.faces.tri, global.faces.tag, part);
+  // With more than one ghost layer every local cell is kept, so the solver computes on the inner
+  // ghost layers itself and exchanges less often (the same bits: flow_solver.cpp).
+  const par::LocalCells cells = p.ghost_layers > 1 ? par::LocalCells::all_local : par::LocalCells::touching_owned;
+  const par::LocalMesh m =
+      par::build_local_mesh(global.x, global.tets, global.faces.tri, global.faces.tag, part, cells);
   d.ghost_layers = p.ghost_layers;
   d.n_owned = m.n_owned;
   d.local_to_global = m.local_to_global;

@@ -27,11 +27,13 @@ struct FlowDomain {
   std::vector<Index> tet_global;       ///< per local tet
   FlowMesh mesh;                       ///< the local mesh (serial: the whole mesh)
   std::unique_ptr<par::HaloExchange> halo;
-  int ghost_layers = 0;
+  int ghost_layers = 1;  ///< of the partition; with more than 1 every local cell is kept
 
   [[nodiscard]] bool serial() const { return world->size() == 1; }
   [[nodiscard]] par::Reduction& reduction() const { return world->reduction(); }
-  [[nodiscard]] fluid::LocalNumbering numbering() const { return {n_owned, local_to_global, face_global}; }
+  [[nodiscard]] fluid::LocalNumbering numbering() const {
+    return {n_owned, local_to_global, face_global, ghost_layers};
+  }
   /// The global numbers of the owned nodes.
   [[nodiscard]] std::span<const Index> owned_global() const {
     return std::span<const Index>(local_to_global).first(static_cast<std::size_t>(n_owned));
