@@ -84,12 +84,12 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
     // The six edges written out (tet_edge_pair order), the orientation sign as arithmetic rather
     // than a data-dependent branch.
     const Index* te = &topo.tet_edge(c, 0);
+    const unsigned forward = topo.tet_edge_forward[static_cast<std::size_t>(c)];
     auto add_edge = [&](int p, int la, int lb) {
       // eta for the edge oriented from -> to: V/4 (grad phi_to - grad phi_from) = (g_to - g_from) / 24
       // (the orientation is the topology's, by global node number, so a rank's sign is the serial one).
-      const Index e = te[p];
-      const double s = static_cast<double>(2 * static_cast<int>(topo.edge(e, 0) == v[la]) - 1) * (1.0 / 24.0);
-      double* eq = ep + 3 * e;
+      const double s = static_cast<double>(2 * static_cast<int>((forward >> p) & 1u) - 1) * (1.0 / 24.0);
+      double* eq = ep + 3 * te[p];
       eq[0] += s * (g[lb][0] - g[la][0]);
       eq[1] += s * (g[lb][1] - g[la][1]);
       eq[2] += s * (g[lb][2] - g[la][2]);

@@ -100,10 +100,12 @@ EdgeTopology build_edge_topology(const Points3& x, const Tets& tets, const Bound
     t.edge(static_cast<Eigen::Index>(e), 1) = keyed[e].to;
   }
   t.tet_edge.resize(n_t, 6);
+  t.tet_edge_forward.assign(static_cast<std::size_t>(n_t), 0);
   for (Index c = 0; c < n_t; ++c)
     for (int j = 0; j < 6; ++j) {
-      const auto k = key_of(t.tet(c, tet_edge_pair[j][0]), t.tet(c, tet_edge_pair[j][1]));
-      t.tet_edge(c, j) = static_cast<Index>(std::lower_bound(keys.begin(), keys.end(), k) - keys.begin());
+      const Index a = t.tet(c, tet_edge_pair[j][0]), b = t.tet(c, tet_edge_pair[j][1]);
+      t.tet_edge(c, j) = static_cast<Index>(std::lower_bound(keys.begin(), keys.end(), key_of(a, b)) - keys.begin());
+      if (t.global(a) < t.global(b)) t.tet_edge_forward[static_cast<std::size_t>(c)] |= std::uint8_t(1u << j);
     }
 
   // Boundary faces: find the owning tet's opposite node and orient the face away from it.

@@ -6,6 +6,7 @@
 // the six edges of every tetrahedron (to rebuild edge coefficients when nodes move), and the
 // boundary faces oriented outward and grouped by boundary kind.
 #include <map>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -60,9 +61,12 @@ struct EdgeTopology {
   int ghost_layers = 1;  ///< LocalNumbering::ghost_layers
   /// Global number of every local node (empty in serial: the identity).
   std::vector<Index> node_global;
-  IndexRows<2> edge;                 ///< n_e x 2, global(edge(e,0)) < global(edge(e,1)), sorted by them
-  Tets tet;                          ///< n_t x 4 cells (positively oriented: det[x1-x0,x2-x0,x3-x0] > 0)
-  IndexRows<6> tet_edge;             ///< edges of local pairs (0,1),(0,2),(0,3),(1,2),(1,3),(2,3)
+  IndexRows<2> edge;      ///< n_e x 2, global(edge(e,0)) < global(edge(e,1)), sorted by them
+  Tets tet;               ///< n_t x 4 cells (positively oriented: det[x1-x0,x2-x0,x3-x0] > 0)
+  IndexRows<6> tet_edge;  ///< edges of local pairs (0,1),(0,2),(0,3),(1,2),(1,3),(2,3)
+  /// Per tet, bit p set when edge tet_edge(c, p) runs from the pair's first local node to its
+  /// second (the edge's orientation seen from the tet, for the eta sign without a lookup).
+  std::vector<std::uint8_t> tet_edge_forward;
   std::vector<BoundaryGroup> group;  ///< one per kind present, in BoundaryKind order
 
   [[nodiscard]] Index global(Index i) const {
