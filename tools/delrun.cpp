@@ -69,10 +69,10 @@ int main(int argc, char** argv) {
       "history.h5: tip LE/TE displacements (m), tip plunge (m) and pitch (rad), kinetic and strain energy\n"
       "and external work (J) every step, the state every --state-every steps. SIGINT/SIGTERM stop at the\n"
       "end of a step with the history flushed (exit 4; no checkpoint/resume yet).\n"
-      "Parallel (flow runs): mpirun -n N delrun mesh.h5 wing.h5 ... [--partition part-NxL.h5] runs the flow on N\n"
-      "spanwise slabs (made once by `partition`, or on the fly with one ghost layer) and gives the serial run's\n"
-      "history and flow.h5 bit for bit on any N; rank 0 writes the run folder. A failing rank stops every rank\n"
-      "(exit 1). The coupled run and --structure-only run on one rank.",
+      "Parallel: mpirun -n N delrun ... [--partition part-NxL.h5] (flow, coupled and --rigid runs) splits the flow\n"
+      "into N spanwise slabs (made once by `partition`, or on the fly with one ghost layer) and gives the serial\n"
+      "run's history, checkpoints and flow.h5 bit for bit on any N (a checkpoint of N ranks resumes on M); rank 0\n"
+      "writes the run folder. A failing rank stops every rank (exit 1). --structure-only runs on one rank.",
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.08 --cycles 3 -o runs/M0.93-rho0.08/\n"
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.2 --start-flow runs/M0.93-rho0.08/steady/flow.h5 -o "
       "runs/M0.93-rho0.2/\n"

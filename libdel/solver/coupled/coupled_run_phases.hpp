@@ -9,9 +9,9 @@
 //   march           march.cpp          the time steps, stop requests, periodic outputs
 //   finish          finish.cpp         the last checkpoint, flow.h5, the final status
 //
-// Where the coming extensions plug in: a partitioned mesh changes build_solvers (the solvers'
-// construction and `comm_`); an implicit (dual time-stepping) scheme changes advance(), the one
-// place the march takes a step.
+// Where the extensions plug in: the partitioned flow is made in build_solvers (`dom_`, this rank's
+// slab; rank 0 writes every output, gathered to global numbering); an implicit (dual
+// time-stepping) scheme changes advance(), the one place the march takes a step.
 #include <deque>
 #include <filesystem>
 #include <optional>

@@ -1,6 +1,6 @@
-// Phase 2 of the coupled run: the solvers. The flow solver on the whole mesh (one rank), and
-// unless the wing is rigid the plate at its stable step, the wing interface and the mesh motion;
-// the coupled system steps them together. A partitioned mesh changes this phase only.
+// Phase 2 of the coupled run: the solvers. The flow solver on this rank's slab (the whole mesh on
+// one rank), and unless the wing is rigid the plate at its stable step, the wing interface and the
+// mesh motion (whole on every rank); the coupled system steps them together.
 #include <sstream>
 
 #include "libdel/core/error.hpp"
