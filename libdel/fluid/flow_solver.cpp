@@ -126,12 +126,11 @@ void FlowSolver::stage_residual(int k, State& w) {
   DEL_CHECK(k >= 1 && k <= 5, "internal error: Runge-Kutta stage " << k << " is outside 1..5");
   update_primitives(w);
   const double* um = mesh_velocity();
-  if (k <= 2) {
+  const bool dissipate = k <= 2;
+  if (dissipate) {
     Scope t(timings.dissipation);
     dissipation_laplacian(topo_, w, prim_, lap_, sensor_, sensor_den_);
-    halo_.exchange(field(lap_));
-    halo_.exchange({sensor_.data(), 1, topo_.n_nodes});
-    dissipation_flux(topo_, geom_, w, prim_, um, lap_, sensor_, opt_.k2, opt_.k4, d_, opt_.sensor_edge_max);
+    halo_.begin(field(lap_));  // in flight while the fluxes, which need only W, are computed
   }
   {
     Scope t(timings.flux);
@@ -140,6 +139,12 @@ void FlowSolver::stage_residual(int k, State& w) {
   {
     Scope t(timings.boundary);
     boundary_flux(topo_, geom_, w, prim_, um, free_stream_, opt_.gamma, far_state_, r_);
+  }
+  if (dissipate) {
+    Scope t(timings.dissipation);
+    halo_.end(field(lap_));
+    halo_.exchange({sensor_.data(), 1, topo_.n_nodes});
+    dissipation_flux(topo_, geom_, w, prim_, um, lap_, sensor_, opt_.k2, opt_.k4, d_, opt_.sensor_edge_max);
   }
   DEL_CHECK(d_.cols() == r_.cols(),
             "internal error: Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
