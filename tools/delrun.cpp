@@ -16,7 +16,12 @@
 //   delrun mesh.h5 wing.h5 --restart runs/M0.93-steady/flow.h5 --duration 0.1 --mach 0.93 --density 0.08 -o runs/M0.93-t/
 //   delrun --structure-only wing.h5 modes.h5 -o runs/fx35-free/
 //   delrun --structure-only wing.h5 modes.h5 -o runs/fx35-1T/ --kick-mode 1T --kick-velocity 0.5 --cycles 20
+#include <cstdio>
 #include <filesystem>
+#include <string>
+
+#include "libdel/core/error.hpp"
+#include "libdel/parallel/world.hpp"
 
 #include "libdel/solver/delrun/delrun.hpp"
 #include "tools/common/cli.hpp"
@@ -40,6 +45,8 @@ void draw_plots(const del::cli::DelrunCommandLine& cl, const del::delrun::Delrun
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under an MPI launcher every rank runs this program; rank 0 writes the run folder and prints.
+  del::par::World world(argc, argv);
   del::cli::Tool tool(
       "delrun",
       "Time-marching run of the DEL method, into a run folder. The inputs choose the mode.\n"
@@ -61,7 +68,11 @@ int main(int argc, char** argv) {
       "velocity kick in one mode of modes.h5 or from the static equilibrium under a tip load. Writes\n"
       "history.h5: tip LE/TE displacements (m), tip plunge (m) and pitch (rad), kinetic and strain energy\n"
       "and external work (J) every step, the state every --state-every steps. SIGINT/SIGTERM stop at the\n"
-      "end of a step with the history flushed (exit 4; no checkpoint/resume yet).",
+      "end of a step with the history flushed (exit 4; no checkpoint/resume yet).\n"
+      "Parallel: mpirun -n N delrun ... [--partition part-NxL.h5] (flow, coupled and --rigid runs) splits the flow\n"
+      "into N spanwise slabs (made once by `partition`, or on the fly with one ghost layer) and gives the serial\n"
+      "run's history, checkpoints and flow.h5 bit for bit on any N (a checkpoint of N ranks resumes on M); rank 0\n"
+      "writes the run folder. A failing rank stops every rank (exit 1). --structure-only runs on one rank.",
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.08 --cycles 3 -o runs/M0.93-rho0.08/\n"
       "  delrun mesh.h5 wing.h5 modes.h5 --mach 0.93 --density 0.2 --start-flow runs/M0.93-rho0.08/steady/flow.h5 -o "
       "runs/M0.93-rho0.2/\n"
@@ -69,12 +80,35 @@ int main(int argc, char** argv) {
       "  delrun mesh.h5 wing.h5 --steady --mach 0.93 --density 0.08 -o runs/M0.93-steady/\n"
       "  delrun mesh.h5 wing.h5 --restart runs/M0.93-steady/flow.h5 --duration 0.1 --mach 0.93 --density 0.08 -o "
       "runs/t/\n"
+      "  partition mesh.h5 --parts 2 -o part-2x1.h5 && mpirun -n 2 delrun mesh.h5 wing.h5 --steady --mach 0.93 "
+      "--density 0.08 --partition part-2x1.h5 -o runs/M0.93-steady/\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/fx35-free/\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/fx35-1T/ --kick-mode 1T --kick-velocity 0.5 --cycles 20\n"
       "  delrun --structure-only wing.h5 modes.h5 -o runs/tip/ --tip-load 20 --duration 0.5 --plot");
   del::cli::DelrunCommandLine cl;
   del::cli::add_delrun_options(tool.app(), cl);
+  cl.run.flow.world = &world;
+  if (!world.root()) {
+    tool.quiet_always();
+    if (!std::freopen("/dev/null", "w", stdout)) return static_cast<int>(del::Exit::compute);
+  }
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {
-    draw_plots(cl, del::delrun::run_delrun(cl.run, ctx.provenance, ctx.log), ctx.log);
+    try {
+      const auto result = del::delrun::run_delrun(cl.run, ctx.provenance, ctx.log);
+      if (world.root()) draw_plots(cl, result, ctx.log);
+    } catch (const del::Error& e) {
+      // On several ranks a failure may be one rank's alone while the others wait for it in an
+      // exchange: print it, then stop every rank with its exit status, never a hang (bad input,
+      // found by every rank alike, is printed by each).
+      if (world.size() == 1) throw;
+      ctx.log.error("rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ": " + e.what() +
+                    " (stopping every rank)");
+      world.abort(static_cast<int>(e.code()));
+    } catch (const std::exception& e) {
+      if (world.size() == 1) throw;
+      ctx.log.error("rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ": " + e.what() +
+                    " (stopping every rank)");
+      world.abort(static_cast<int>(del::Exit::compute));
+    }
   });
 }

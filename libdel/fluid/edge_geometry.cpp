@@ -84,9 +84,11 @@ void EdgeGeometry::update(const EdgeTopology& topo, const Points3& x) {
     // The six edges written out (tet_edge_pair order), the orientation sign as arithmetic rather
     // than a data-dependent branch.
     const Index* te = &topo.tet_edge(c, 0);
+    const unsigned forward = topo.tet_edge_forward[static_cast<std::size_t>(c)];
     auto add_edge = [&](int p, int la, int lb) {
-      // eta for edge (low -> high): V/4 (grad phi_high - grad phi_low) = (g_high - g_low) / 24.
-      const double s = static_cast<double>(2 * static_cast<int>(v[la] < v[lb]) - 1) * (1.0 / 24.0);
+      // eta for the edge oriented from -> to: V/4 (grad phi_to - grad phi_from) = (g_to - g_from) / 24
+      // (the orientation is the topology's, by global node number, so a rank's sign is the serial one).
+      const double s = static_cast<double>(2 * static_cast<int>((forward >> p) & 1u) - 1) * (1.0 / 24.0);
       double* eq = ep + 3 * te[p];
       eq[0] += s * (g[lb][0] - g[la][0]);
       eq[1] += s * (g[lb][1] - g[la][1]);

@@ -1,6 +1,7 @@
 // Five-stage Runge-Kutta driver: stage residuals, consistent-mass Jacobi solves, time steps.
 #include "libdel/fluid/flow_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "libdel/core/cpu_timer.hpp"
@@ -24,6 +25,8 @@ FlowSolver::FlowSolver(EdgeTopology topo, const FreeStream& free_stream, const F
               "ridge_ratio = " << opt_.ridge_ratio << " is outside (0, 1)");
   DEL_REQUIRE(free_stream.rho > 0.0 && free_stream.p > 0.0,
               "free stream density " << free_stream.rho << " and pressure " << free_stream.p << " must be positive");
+  owned_global_.resize(static_cast<std::size_t>(topo_.n_owned));
+  for (Index i = 0; i < topo_.n_owned; ++i) owned_global_[static_cast<std::size_t>(i)] = topo_.global(i);
   free_stream_ = Primitive{{free_stream.u.x(), free_stream.u.y(), free_stream.u.z()}, free_stream.p, free_stream.rho};
 }
 
@@ -123,12 +126,11 @@ void FlowSolver::stage_residual(int k, State& w) {
   DEL_CHECK(k >= 1 && k <= 5, "internal error: Runge-Kutta stage " << k << " is outside 1..5");
   update_primitives(w);
   const double* um = mesh_velocity();
-  if (k <= 2) {
+  const bool dissipate = k <= 2;
+  if (dissipate) {
     Scope t(timings.dissipation);
     dissipation_laplacian(topo_, w, prim_, lap_, sensor_, sensor_den_);
-    halo_.exchange(field(lap_));
-    halo_.exchange({sensor_.data(), 1, topo_.n_nodes});
-    dissipation_flux(topo_, geom_, w, prim_, um, lap_, sensor_, opt_.k2, opt_.k4, d_, opt_.sensor_edge_max);
+    halo_.begin(field(lap_));  // in flight while the fluxes, which need only W, are computed
   }
   {
     Scope t(timings.flux);
@@ -138,17 +140,27 @@ void FlowSolver::stage_residual(int k, State& w) {
     Scope t(timings.boundary);
     boundary_flux(topo_, geom_, w, prim_, um, free_stream_, opt_.gamma, far_state_, r_);
   }
+  if (dissipate) {
+    Scope t(timings.dissipation);
+    halo_.end(field(lap_));
+    halo_.exchange({sensor_.data(), 1, topo_.n_nodes});
+    dissipation_flux(topo_, geom_, w, prim_, um, lap_, sensor_, opt_.k2, opt_.k4, d_, opt_.sensor_edge_max);
+  }
   DEL_CHECK(d_.cols() == r_.cols(),
             "internal error: Runge-Kutta stage " << k << " before stages 1-2 computed the dissipation");
   r_ -= d_;
   if (k == 1) {
-    double acc[2] = {0.0, static_cast<double>(topo_.n_owned)};
-    for (Index i = 0; i < topo_.n_owned; ++i) {
+    // The squares summed in global node order on any rank count (the serial loop's bits); the
+    // node count is an integer, exact in any order.
+    const Index n_owned = topo_.n_owned;
+    square_.resize(static_cast<std::size_t>(n_owned));
+    for (Index i = 0; i < n_owned; ++i) {
       const double v = r_(0, i) / mass_start().mass_lumped[static_cast<std::size_t>(i)];
-      acc[0] += v * v;
+      square_[static_cast<std::size_t>(i)] = v * v;
     }
-    reduce_.sum(std::span<double>(acc, 2));
-    residual_rms_ = std::sqrt(acc[0] / acc[1]);
+    double sum_sq = 0.0;
+    reduce_.ordered_sum(owned_global_, square_, std::span<double>(&sum_sq, 1));
+    residual_rms_ = std::sqrt(sum_sq / reduce_.sum(static_cast<double>(n_owned)));
   }
   ++timings.stages;
 }
@@ -180,9 +192,20 @@ void FlowSolver::solve_mass_and_update(const State& rhs, double scale, State& w)
       ap[5 * i + c] = 0.0;
     }
   const bool constrain = opt_.wall_projection;
+  // Ghost layers on which x holds (the serial bits): the right-hand side holds on L - 1 of the L
+  // layers (the residual reaches one layer beyond its inputs, which are refreshed on all L), and
+  // each sweep loses one. The final update needs the owned nodes only, so sweep s needs x on
+  // sweeps - s + 1 layers: x is refreshed only when it holds on fewer. One layer: before every
+  // sweep; four layers and three sweeps: never.
+  const int layers = topo_.ghost_layers;
+  int x_depth = layers - 1;
   for (int s = 1; s <= sweeps; ++s) {
     if (constrain) constrain_increment(walls_, dw_);
-    halo_.exchange(field(dw_));
+    if (x_depth < sweeps - s + 1) {
+      halo_.exchange(field(dw_));
+      x_depth = layers;
+    }
+    x_depth = std::min(x_depth - 1, layers - 1);
     mass_defect(topo_, mass, dw_, tmp_);
     if (s < sweeps) {
       for (Index i = 0; i < n; ++i)
