@@ -1,6 +1,7 @@
 del_add_test(corotational_element LABEL unit SOURCES test_element.cpp LIBS del_corotational)
 del_add_test(corotational_static LABEL unit SOURCES test_static.cpp LIBS del_corotational)
 del_add_test(corotational_dynamics LABEL unit SOURCES test_dynamics.cpp LIBS del_corotational)
+del_add_test(corotational_implicit LABEL unit SOURCES test_implicit_dynamics.cpp LIBS del_corotational)
 del_add_test(corotational_structure_run LABEL unit SOURCES test_structure_run.cpp LIBS del_solver del_post del_corotational)
 del_add_test(corotational_follower LABEL unit SOURCES test_follower.cpp LIBS del_corotational del_coupling)
 del_add_test(corotational_delrun_cli LABEL cli SOURCES test_delrun_cli.cpp LIBS del_structure del_io DEPENDS delrun modal-ke classify)

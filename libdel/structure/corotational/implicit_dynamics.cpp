@@ -1,0 +1,122 @@
+#include "libdel/structure/corotational/implicit_dynamics.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "libdel/core/error.hpp"
+
+namespace del::corotational {
+
+ImplicitDynamics::ImplicitDynamics(const CorotationalPlate& plate, const structure::SparseMatrix& mass,
+                                   const ImplicitOptions& options)
+    : plate_(plate), mass_(mass), dofs_(structure::DofMap::clamped(plate.mesh())), opt_(options) {
+  DEL_REQUIRE(mass.rows() == plate.n_dofs() && mass.cols() == plate.n_dofs(),
+              "plate mass is " << mass.rows() << " x " << mass.cols() << " for " << plate.n_dofs() << " freedoms");
+  DEL_REQUIRE(opt_.max_iterations >= 1 && opt_.tolerance > 0, "implicit plate: max_iterations "
+                                                                  << opt_.max_iterations << " and tolerance "
+                                                                  << opt_.tolerance << " must be positive");
+  mass_free_ = structure::restrict(mass_, dofs_);
+  // Round-off of the internal force (see step): eps E h L_max per freedom, with a margin of 100.
+  const auto& nodes = plate.mesh().nodes;
+  const double size = std::max(nodes.cwiseAbs().maxCoeff(), 1e-300);
+  noise_ = 100 * 2.2e-16 * plate.material().youngs_modulus * plate.material().thickness * size *
+           std::sqrt(static_cast<double>(dofs_.n_free()));
+}
+
+ImplicitState ImplicitDynamics::rest() const {
+  ImplicitState r;
+  r.s.q = Eigen::VectorXd::Zero(plate_.n_dofs());
+  r.s.v = r.s.q;
+  r.a = r.s.q;
+  return r;
+}
+
+double ImplicitDynamics::equilibrium_acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& f_ext,
+                                                  Eigen::VectorXd& a) const {
+  Eigen::VectorXd f_int;
+  const double u = plate_.internal_force(q, f_int);
+  Eigen::SimplicialLDLT<structure::SparseMatrix> m(mass_free_);
+  DEL_CHECK(m.info() == Eigen::Success, "implicit plate: the mass matrix is not positive definite");
+  a = dofs_.expand(m.solve(dofs_.restrict(f_ext - f_int)));
+  return u;
+}
+
+NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const EndLoad& load, ImplicitState& end,
+                                    const Eigen::VectorXd* guess) {
+  DEL_CHECK(dt > 0, "internal error: implicit plate step dt = " << dt);
+  DEL_CHECK(&start != &end, "internal error: implicit plate step: start and end alias");
+  const Index n = plate_.n_dofs();
+  const double c = 4.0 / (dt * dt);
+  const Eigen::VectorXd& q0 = start.s.q;
+  const Eigen::VectorXd& v0 = start.s.v;
+  const Eigen::VectorXd& a0 = start.a;
+  // q - (q0 + dt v0) - dt^2/4 a0 = dt^2/4 a(q): the inertia term M a(q) = c M (q - base).
+  const Eigen::VectorXd base = q0 + dt * v0 + (0.25 * dt * dt) * a0;
+  Eigen::VectorXd q = guess ? *guess : Eigen::VectorXd(q0 + dt * v0 + (0.5 * dt * dt) * a0);
+  NewtonReport rep;
+  f_ext_.setZero(n);
+  // Residual r(q) = f_ext(q) - dU/dq - c M (q - base) on the free freedoms and its scale.
+  auto residual = [&](const Eigen::VectorXd& qq, bool with_tangent, structure::SparseMatrix* k, double& scale) {
+    if (load) load(qq, f_ext_);
+    if (with_tangent)
+      *k = plate_.tangent(qq, &f_int_);
+    else
+      (void)plate_.internal_force(qq, f_int_);
+    const Eigen::VectorXd inertia = c * dofs_.restrict(mass_ * (qq - base));
+    const Eigen::VectorXd fe = dofs_.restrict(f_ext_), fi = dofs_.restrict(f_int_);
+    scale = std::max(fe.norm() + fi.norm() + inertia.norm(), 1e-300);
+    return Eigen::VectorXd(fe - fi - inertia);
+  };
+  structure::SparseMatrix k;
+  double scale = 0;
+  Eigen::VectorXd r = residual(q, true, &k, scale);
+  for (int it = 0;; ++it) {
+    const double e = r.norm() / scale;
+    rep.residuals.push_back(e);
+    rep.iterations = it;
+    if (e < opt_.tolerance) {
+      rep.converged = true;
+      break;
+    }
+    // Round-off floor: the corotational force is computed from positions (reference + q), so its
+    // round-off, ~1e-16 E h L per freedom, can exceed the relative tolerance at small amplitudes.
+    // A residual that Newton no longer halves and that lies below `floor` (relative) or that
+    // round-off estimate (absolute) is at the floor and accepted.
+    if (it >= 2 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] && (e < opt_.floor || r.norm() < noise_))
+      rep.converged = true;
+    if (rep.converged || it == opt_.max_iterations) break;
+    solver_.compute(structure::restrict(k, dofs_) + c * mass_free_);
+    DEL_CHECK(solver_.info() == Eigen::Success,
+              "implicit plate: the tangent K + 4 M / dt^2 is singular at t = " << start.s.time + dt);
+    const Eigen::VectorXd dq = dofs_.expand(solver_.solve(r));
+    // Backtracking on |r|: a full Newton step from a poor start (the membrane of a large step
+    // along a bending shape is ~1e3 times stiffer than the bending) can overshoot; halving keeps
+    // Newton's quadratic rate once it is close (the full step is then always taken).
+    double lambda = 1.0, s_try = 0;
+    Eigen::VectorXd q_try = q + dq, r_try = residual(q_try, false, nullptr, s_try);
+    for (int h = 0; h < 8 && r_try.norm() > r.norm(); ++h) {
+      lambda *= 0.5;
+      q_try = q + lambda * dq;
+      r_try = residual(q_try, false, nullptr, s_try);
+    }
+    q = q_try;
+    r = residual(q, true, &k, scale);
+  }
+  if (!rep.converged) {
+    std::ostringstream os;
+    os << "implicit plate: Newton did not converge at t = " << start.s.time + dt << " s (relative residual "
+       << rep.residuals.back() << " after " << opt_.max_iterations << " iterations; try a smaller step)";
+    throw Error(Exit::compute, os.str());
+  }
+  end.s.q = q;
+  end.a = c * (q - base);
+  for (Index i = 0; i < n; ++i)
+    if (dofs_.reduced(i) < 0) end.a(i) = 0;
+  end.s.v = v0 + (0.5 * dt) * (a0 + end.a);
+  end.s.time = start.s.time + dt;
+  return rep;
+}
+
+double ImplicitDynamics::kinetic_energy(const Eigen::VectorXd& v) const { return 0.5 * v.dot(mass_ * v); }
+
+}  // namespace del::corotational

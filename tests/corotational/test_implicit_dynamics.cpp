@@ -1,0 +1,199 @@
+// Implicit (Newmark average acceleration) dynamics of the corotational plate: the first bending
+// frequency against the linear modes and the rule's own phase error, second order in dt, energy
+// conservation of the linear limit at steps far beyond the explicit limit, equilibrium kept under
+// a load, and Newton's quadratic convergence on the exact tangent.
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "libdel/structure/corotational/implicit_dynamics.hpp"
+#include "libdel/structure/corotational/static_path.hpp"
+#include "libdel/structure/modes.hpp"
+#include "tests/structure/plate_cases.hpp"
+
+using namespace del;
+using namespace del::corotational;
+
+namespace {
+
+using structure::testing::aluminium;
+
+struct Vibration {
+  double frequency_hz = 0, energy_drift = 0;
+  int max_newton = 0;
+};
+
+// Free vibration from the flat plate kicked with v = omega_k amp phi_k (a = 0, exact there: the
+// kick of a flutter run; a start from the deformed mode shape instead would put the second-order
+// membrane response out of equilibrium and excite the membrane modes, ~1e5 rad/s, which the
+// undamped rule then carries for ever) with `per_cycle` steps per period of mode k for
+// `cycles` periods: frequency from the zero crossings of the modal coordinate phi^T M q
+// (linearly interpolated; the crossing of a sinusoid is an inflexion point, so the interpolation
+// error is O(dt^3)) and the largest relative drift of kinetic + strain energy.
+Vibration vibrate(const structure::PlateMesh& mesh, const structure::PlateMaterial& mat,
+                  const structure::PlateModes& modes, int k, double amp, double per_cycle, int cycles) {
+  const CorotationalPlate plate(mesh, mat);
+  ImplicitDynamics dyn(plate, modes.mass);
+  ImplicitState s = dyn.rest(), next;
+  const Eigen::VectorXd phi = modes.shapes.col(k), mphi = modes.mass * phi;
+  s.s.v = (amp * modes.omega(k)) * phi;
+  const double dt = 1.0 / (modes.frequency(k) * per_cycle);
+  const double e0 = dyn.kinetic_energy(s.s.v);
+  Vibration out;
+  std::vector<double> crossings;
+  double eta_prev = mphi.dot(s.s.q);
+  const int steps = static_cast<int>(std::lround(per_cycle * cycles));
+  for (int n = 0; n < steps; ++n) {
+    const auto rep = dyn.step(s, dt, {}, next);
+    out.max_newton = std::max(out.max_newton, rep.iterations);
+    std::swap(s, next);
+    const double eta = mphi.dot(s.s.q);
+    if (eta_prev * eta < 0) crossings.push_back(s.s.time - dt + dt * eta_prev / (eta_prev - eta));
+    eta_prev = eta;
+    const double e = dyn.kinetic_energy(s.s.v) + plate.strain_energy(s.s.q);
+    out.energy_drift = std::max(out.energy_drift, std::abs(e / e0 - 1));
+  }
+  BOOST_REQUIRE(crossings.size() >= 3);
+  out.frequency_hz = 0.5 * static_cast<double>(crossings.size() - 1) / (crossings.back() - crossings.front());
+  return out;
+}
+
+// The trapezoidal rule's discrete frequency for an undamped oscillator: omega_h dt = 2 atan(omega dt / 2).
+double newmark_frequency(double f, double per_cycle) {
+  const double dt = 1.0 / (f * per_cycle), w = 2 * M_PI * f;
+  return 2.0 * std::atan(0.5 * w * dt) / dt / (2 * M_PI);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(first_bending_frequency_at_second_order) {
+  // FX-35 plate on 4 x 4 cells, 4 mm, physical mass, kicked in 1B to a tip
+  // amplitude of 1e-4 m (the amplitude-dependent shift of 1B, measured 3.7e-5 at 1e-3 m, scales
+  // with the amplitude squared: ~4e-7 here). Expected: the measured frequency equals the
+  // rule's own omega_h = 2 atan(omega dt/2)/dt of the linear mode within 1e-5 (interpolation of
+  // the crossings and the tiny nonlinearity), so the error against the mode is -(omega dt)^2/12:
+  // 3.3e-4 at 100 steps per cycle (bound 5e-4), falling by 4 per halving of dt (ratio 3.9-4.1).
+  const auto mesh = structure::testing::wing(structure::testing::fx35, 4, 4);
+  const auto mat = aluminium(0.004);
+  const auto modes = structure::plate_modes(mesh, mat, 2);
+  double wmax = 0;
+  for (Index i = 0; i < mesh.n_nodes(); ++i) wmax = std::max(wmax, std::abs(modes.shapes(5 * i + 2, 0)));
+  const double amp = 1e-4 / wmax;
+  const double f1 = modes.frequency(0);
+  double err_prev = 0;
+  for (const double n : {50.0, 100.0, 200.0}) {
+    const auto r = vibrate(mesh, mat, modes, 0, amp, n, 3);
+    const double err = r.frequency_hz / f1 - 1;
+    BOOST_TEST_MESSAGE("1B " << f1 << " Hz; " << n << " steps/cycle: " << r.frequency_hz << " Hz, error " << err
+                             << " (rule " << newmark_frequency(f1, n) / f1 - 1 << "), Newton <= " << r.max_newton
+                             << " iterations, energy drift " << r.energy_drift);
+    BOOST_TEST(std::abs(r.frequency_hz / newmark_frequency(f1, n) - 1) < 1e-5);
+    if (n == 100.0) BOOST_TEST(std::abs(err) < 5e-4);
+    if (err_prev != 0) {
+      BOOST_TEST_MESSAGE("  error ratio " << err_prev / err);
+      BOOST_TEST(err_prev / err > 3.9);
+      BOOST_TEST(err_prev / err < 4.1);
+    }
+    err_prev = err;
+  }
+}
+
+BOOST_AUTO_TEST_CASE(linear_energy_conserved_far_beyond_the_explicit_limit) {
+  // The first three modes kicked together, 20 steps per 1B period (omega dt = 0.3 for 1B, 2-3
+  // for 2B and 1T; 1e4 times the explicit scheme's step), 10 periods: no growth and no damping.
+  // The trapezoidal rule conserves the quadratic energy exactly, so the drift left is the
+  // non-quadratic part of the strain energy, which falls with the amplitude squared: at kicks of
+  // 0.01 and 0.001 (modal velocity) the drift must fall by 100 (bound: by more than 50) and lie
+  // below 1e-6 at the smaller one (measured 3.4e-5 and 3.4e-7).
+  const auto mesh = structure::testing::wing(structure::testing::fx35, 4, 4);
+  const auto mat = aluminium(0.004);
+  const auto modes = structure::plate_modes(mesh, mat, 3);
+  const CorotationalPlate plate(mesh, mat);
+  ImplicitDynamics dyn(plate, modes.mass);
+  auto drift_of = [&](double kick) {
+    ImplicitState s = dyn.rest(), next;
+    s.s.v = kick * (modes.shapes.col(0) + modes.shapes.col(1) + modes.shapes.col(2));
+    const double dt = 0.05 / modes.frequency(0);
+    const double e0 = dyn.kinetic_energy(s.s.v);
+    double drift = 0;
+    for (int n = 0; n < 200; ++n) {
+      (void)dyn.step(s, dt, {}, next);
+      std::swap(s, next);
+      drift = std::max(drift, std::abs((dyn.kinetic_energy(s.s.v) + plate.strain_energy(s.s.q)) / e0 - 1));
+    }
+    return drift;
+  };
+  const double big = drift_of(0.01), small = drift_of(0.001);
+  BOOST_TEST_MESSAGE("200 steps at 20 per 1B period: max relative energy drift " << big << " (kick 0.01), " << small
+                                                                                 << " (kick 0.001)");
+  BOOST_TEST(small < 1e-6);
+  BOOST_TEST(big / small > 50);
+}
+
+BOOST_AUTO_TEST_CASE(static_equilibrium_is_kept_under_a_follower_hook) {
+  // A plate in static equilibrium under a tip load (static_path) and at rest stays there: every
+  // step's Newton starts at the equilibrium and returns it (displacement change < 1e-9 relative).
+  const auto mesh = structure::testing::wing(structure::testing::fx35, 3, 3);
+  const auto mat = aluminium(0.004);
+  const CorotationalPlate plate(mesh, mat);
+  std::vector<Index> tip;
+  double ymax = 0;
+  for (Index i = 0; i < mesh.n_nodes(); ++i) ymax = std::max(ymax, mesh.nodes(i, 1));
+  for (Index i = 0; i < mesh.n_nodes(); ++i)
+    if (std::abs(mesh.nodes(i, 1) - ymax) < 1e-9) tip.push_back(i);
+  const auto load = [&](const Eigen::VectorXd&, Eigen::VectorXd& f) {
+    f.setZero(mesh.n_dofs());
+    for (const Index i : tip) f(5 * i + 2) = 50.0 / static_cast<double>(tip.size());
+  };
+  const auto path = static_path(plate, load, {1.0});
+  ImplicitDynamics dyn(plate, structure::assemble_mass(mesh, mat));
+  ImplicitState s = dyn.rest(), next;
+  s.s.q = path.back().q;
+  Eigen::VectorXd f;
+  load(s.s.q, f);
+  (void)dyn.equilibrium_acceleration(s.s.q, f, s.a);
+  BOOST_TEST(s.a.norm() < 1e-3);  // m/s^2: the static path's residual over the mass
+  for (int n = 0; n < 5; ++n) {
+    (void)dyn.step(s, 1e-3, load, next);
+    std::swap(s, next);
+  }
+  BOOST_TEST_MESSAGE("tip deflection " << s.s.q(5 * tip[0] + 2) << " m; change after 5 steps "
+                                       << (s.s.q - path.back().q).norm() / path.back().q.norm());
+  BOOST_TEST((s.s.q - path.back().q).norm() < 1e-9 * path.back().q.norm());
+}
+
+BOOST_AUTO_TEST_CASE(newton_converges_quadratically_at_large_amplitude) {
+  // Free vibration in 1B kicked to a tip amplitude of 0.12 m (15 % of the span, where the
+  // geometric nonlinearity is strong), 50 steps per period, to the first peak: with the exact
+  // tangent the relative residual squares from one iterate to the next, e_{k+1} <= e_k^2 once
+  // e_k < 0.1 (measured: 0.028 -> 2e-7, 0.058 -> 9e-7), down to the round-off floor of the
+  // corotational force, ~1e-9 relative at this amplitude, within 7 iterations (the last ones
+  // confirm the floor).
+  const auto mesh = structure::testing::wing(structure::testing::fx35, 4, 4);
+  const auto mat = aluminium(0.004);
+  const auto modes = structure::plate_modes(mesh, mat, 1);
+  const CorotationalPlate plate(mesh, mat);
+  ImplicitDynamics dyn(plate, modes.mass);
+  double wmax = 0;
+  for (Index i = 0; i < mesh.n_nodes(); ++i) wmax = std::max(wmax, std::abs(modes.shapes(5 * i + 2, 0)));
+  ImplicitState s = dyn.rest(), next;
+  s.s.v = (0.12 / wmax * modes.omega(0)) * modes.shapes.col(0);
+  int checked = 0;
+  for (int n = 0; n < 13; ++n) {
+    const auto rep = dyn.step(s, 0.02 / modes.frequency(0), {}, next);
+    std::swap(s, next);
+    std::ostringstream os;
+    for (const double r : rep.residuals) os << " " << r;
+    if (n % 4 == 0 || n == 12)
+      BOOST_TEST_MESSAGE("step " << n + 1 << ", tip " << s.s.q.cwiseAbs().maxCoeff() << " m: residuals" << os.str());
+    BOOST_TEST(rep.iterations <= 7);
+    for (std::size_t i = 0; i + 1 < rep.residuals.size(); ++i) {
+      const double e = rep.residuals[i], e1 = rep.residuals[i + 1];
+      if (e < 0.1 && e1 > 1e-8) {  // above the round-off floor (~1e-9 at this amplitude)
+        BOOST_TEST(e1 <= e * e);
+        ++checked;
+      }
+    }
+  }
+  BOOST_TEST(checked >= 5);
+}
