@@ -18,9 +18,23 @@ inline constexpr int n_prim = 5;  ///< u1, u2, u3, p, a
 /// prim from W. Returns the first node with rho <= 0 or p <= 0 (or not finite), or -1.
 [[nodiscard]] Index compute_primitives(const State& w, double gamma, std::vector<double>& prim);
 
+/// Mesh fluxes of a moving mesh given per edge end and per boundary-face corner instead of by nodal
+/// velocities: `edge` holds, per edge e = (i, k), the mesh term of (U . eta_e) at i and at k;
+/// `face` per boundary group, per face f and corner j, the term U_j . S_f. The dual time-stepping
+/// scheme fills them with time integrals over the step's swept geometry so that the geometric
+/// conservation law holds exactly (libdel/fluid/dual_time.hpp).
+struct MeshFlux {
+  std::vector<double> edge;               ///< 2 per edge
+  std::vector<std::vector<double>> face;  ///< per group, 3 per face
+};
+
 /// Q = sum over edges eta_ik . (F_i + F_k)/2 with the ALE flux F = F(W) - U W (overwrites q).
 void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
                const double* mesh_velocity, State& q);
+
+/// The same with the mesh terms U . eta taken from `mesh_flux` (the geometry's eta for F(W)).
+void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+               const MeshFlux& mesh_flux, State& q);
 
 /// Adds the exact Galerkin boundary closure S_f . [(2 F_i - F_j - F_l)/24 + (2 G_i + G_j + G_l)/12]
 /// of every boundary group to q (F interior, G boundary flux; docs/flow-method.md). G by kind:
@@ -29,6 +43,11 @@ void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& 
 /// `far_state` is per-group workspace.
 void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
                    const double* mesh_velocity, const Primitive& free_stream, double gamma,
+                   std::vector<std::vector<Primitive>>& far_state, State& q);
+
+/// The same with the corner terms U_j . S_f taken from `mesh_flux`.
+void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+                   const MeshFlux& mesh_flux, const Primitive& free_stream, double gamma,
                    std::vector<std::vector<Primitive>>& far_state, State& q);
 
 /// First dissipation pass: undivided Laplacian L_i = sum_k (W_k - W_i) and the pressure sensor

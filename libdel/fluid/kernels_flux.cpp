@@ -32,7 +32,9 @@ Index compute_primitives(const State& w, double gamma, std::vector<double>& prim
 
 namespace {
 
-template <bool moving>
+/// mode 0: fixed mesh; 1: nodal mesh velocity `up` (n x 3); 2: per-edge mesh fluxes `up` (2 per
+/// edge, U . eta at the edge's first and second node: MeshFlux).
+template <int mode>
 void edge_flux_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const double* wp, const double* pp,
                     const double* up, double* qp) {
   const Index n_e = topo.n_edges();
@@ -48,9 +50,12 @@ void edge_flux_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const do
     const double un_i = vi[0] * ex + vi[1] * ey + vi[2] * ez;
     const double un_k = vk[0] * ex + vk[1] * ey + vk[2] * ez;
     double rel_i = un_i, rel_k = un_k;  // (u - U) . eta
-    if constexpr (moving) {
+    if constexpr (mode == 1) {
       rel_i -= up[3 * i] * ex + up[3 * i + 1] * ey + up[3 * i + 2] * ez;
       rel_k -= up[3 * k] * ex + up[3 * k + 1] * ey + up[3 * k + 2] * ez;
+    } else if constexpr (mode == 2) {
+      rel_i -= up[2 * e];
+      rel_k -= up[2 * e + 1];
     }
     const double ps = vi[3] + vk[3];
     double f[5];
@@ -81,18 +86,48 @@ inline void state_flux(double rho, const double* u, double p, const double* s, d
 
 }  // namespace
 
+/// The boundary closure with the mesh's normal velocity U . S of every face corner from nodal
+/// velocities (`mesh_velocity`) or from precomputed mesh fluxes (`mesh_flux`), or zero.
+static void boundary_flux_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
+                               const std::vector<double>& prim, const double* mesh_velocity, const MeshFlux* mesh_flux,
+                               const Primitive& free_stream, double gamma,
+                               std::vector<std::vector<Primitive>>& far_state, State& q);
+
 void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
                const double* mesh_velocity, State& q) {
   q.setZero(n_vars, w.cols());
   if (mesh_velocity)
-    edge_flux_impl<true>(topo, geom, w.data(), prim.data(), mesh_velocity, q.data());
+    edge_flux_impl<1>(topo, geom, w.data(), prim.data(), mesh_velocity, q.data());
   else
-    edge_flux_impl<false>(topo, geom, w.data(), prim.data(), nullptr, q.data());
+    edge_flux_impl<0>(topo, geom, w.data(), prim.data(), nullptr, q.data());
+}
+
+void edge_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+               const MeshFlux& mesh_flux, State& q) {
+  DEL_CHECK(mesh_flux.edge.size() == 2 * static_cast<std::size_t>(topo.n_edges()),
+            "internal error: mesh flux of " << mesh_flux.edge.size() / 2 << " edges for " << topo.n_edges());
+  q.setZero(n_vars, w.cols());
+  edge_flux_impl<2>(topo, geom, w.data(), prim.data(), mesh_flux.edge.data(), q.data());
 }
 
 void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
                    const double* mesh_velocity, const Primitive& free_stream, double gamma,
                    std::vector<std::vector<Primitive>>& far_state, State& q) {
+  boundary_flux_impl(topo, geom, w, prim, mesh_velocity, nullptr, free_stream, gamma, far_state, q);
+}
+
+void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w, const std::vector<double>& prim,
+                   const MeshFlux& mesh_flux, const Primitive& free_stream, double gamma,
+                   std::vector<std::vector<Primitive>>& far_state, State& q) {
+  DEL_CHECK(mesh_flux.face.size() == topo.group.size(),
+            "internal error: mesh flux of " << mesh_flux.face.size() << " boundary groups for " << topo.group.size());
+  boundary_flux_impl(topo, geom, w, prim, nullptr, &mesh_flux, free_stream, gamma, far_state, q);
+}
+
+static void boundary_flux_impl(const EdgeTopology& topo, const EdgeGeometry& geom, const State& w,
+                               const std::vector<double>& prim, const double* mesh_velocity, const MeshFlux* mesh_flux,
+                               const Primitive& free_stream, double gamma,
+                               std::vector<std::vector<Primitive>>& far_state, State& q) {
   far_state.resize(topo.group.size());
   const double* wp = w.data();
   const double* pp = prim.data();
@@ -119,7 +154,8 @@ void boundary_flux(const EdgeTopology& topo, const EdgeGeometry& geom, const Sta
       for (int j = 0; j < 3; ++j) {
         const Index node = g.face(f, j);
         const double* um = mesh_velocity ? mesh_velocity + 3 * node : nullptr;
-        const double us_mesh = um ? um[0] * s[0] + um[1] * s[1] + um[2] * s[2] : 0.0;
+        double us_mesh = um ? um[0] * s[0] + um[1] * s[1] + um[2] * s[2] : 0.0;
+        if (mesh_flux) us_mesh = mesh_flux->face[gi][static_cast<std::size_t>(3 * f + j)];
         const double* v = pp + n_prim * node;
         const double* wn = wp + 5 * node;
         if (wall) {

@@ -1,0 +1,184 @@
+// Dual time stepping of the flow (libdel/fluid/dual_time.hpp, docs/method.md section 9): the
+// discrete geometric conservation law of the BDF2 mesh fluxes (a uniform flow on a deforming mesh
+// stays uniform to round-off at steps far above the explicit limit), the time order against the
+// explicit scheme on a fixed mesh, and what the pseudo-time accelerators pay.
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "box_mesh.hpp"
+#include "libdel/fluid/dual_time.hpp"
+#include "libdel/fluid/flow_solver.hpp"
+#include "libdel/parallel/comm.hpp"
+
+using namespace del;
+using namespace del::fluid;
+
+namespace {
+
+double max_deviation(const State& w, const FreeStream& fs, double gamma) {
+  const auto w_inf = conserved(fs, gamma);
+  const double scale[5] = {w_inf(0), w_inf.segment<3>(1).norm(), w_inf.segment<3>(1).norm(), w_inf.segment<3>(1).norm(),
+                           w_inf(4)};
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < w.cols(); ++i)
+    for (int c = 0; c < 5; ++c) m = std::max(m, std::abs(w(c, i) - w_inf(c)) / scale[c]);
+  return m;
+}
+
+// The acoustic pulse tube of test_acoustic_order.cpp (nx cells along x, 3 x 3 across).
+struct Pulse {
+  test::BoxMesh mesh;
+  FreeStream fs{1.0, Eigen::Vector3d(0.2, 0, 0), 1.0 / 1.4};
+  State w0;
+  explicit Pulse(int nx) : mesh(test::make_box(nx, 3, 3, {0, 0, 0}, {1.0, 3.0 / nx, 3.0 / nx})) {
+    test::set_all_sides(mesh, BoundaryKind::slip_wall);
+    mesh.faces.kind_of[test::x_min] = BoundaryKind::far_field;
+    mesh.faces.kind_of[test::x_max] = BoundaryKind::far_field;
+    w0.resize(5, mesh.x.rows());
+    for (Eigen::Index i = 0; i < mesh.x.rows(); ++i) {
+      const double dp = 1e-3 * std::exp(-std::pow(mesh.x(i, 0) - 0.3, 2) / (2 * 0.08 * 0.08));
+      w0.col(i) = conserved(1.0 + dp, Eigen::Vector3d(0.2 + dp, 0, 0), fs.p + dp, 1.4).array();
+    }
+  }
+};
+
+double max_difference(const State& a, const State& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(free_stream_stays_uniform_on_a_deforming_mesh) {
+  // Interior nodes of the unit box move by A sin(omega t) psi(X) dir (psi vanishes on the
+  // boundary), A = 0.06, 8 physical steps of 1/16 of the period (dt ~ 40 explicit steps), the
+  // first BDF1, the rest BDF2, each with 15 pseudo iterations. With the swept-volume mesh
+  // fluxes the unsteady residual of a uniform flow is zero to round-off whatever the motion, so
+  // the flow stays uniform to 1e-12 (relative), consistent and lumped mass, with and without
+  // residual smoothing. With nodal mesh velocities on the end mesh instead (the GCL not
+  // enforced) the same case deviates by ~1e-3 (the explicit scheme's test_free_stream.cpp).
+  par::SingleRank comm;
+  const double amp = 0.06, omega = 2.0 * std::numbers::pi;
+  for (const bool lumped : {false, true})
+    for (const double eps : {0.0, 0.5}) {
+      auto mesh = test::make_box(6, 6, 6, {0, 0, 0}, {1, 1, 1});
+      mesh.faces.kind_of = {{test::x_min, BoundaryKind::far_field}, {test::x_max, BoundaryKind::far_field},
+                            {test::y_min, BoundaryKind::slip_wall}, {test::y_max, BoundaryKind::slip_wall},
+                            {test::z_min, BoundaryKind::slip_wall}, {test::z_max, BoundaryKind::moving_wall}};
+      const Points3 x_ref = mesh.x;
+      Eigen::VectorXd psi(x_ref.rows());
+      for (Eigen::Index i = 0; i < x_ref.rows(); ++i)
+        psi(i) = std::sin(std::numbers::pi * x_ref(i, 0)) * std::sin(std::numbers::pi * x_ref(i, 1)) *
+                 std::sin(std::numbers::pi * x_ref(i, 2));
+      const Eigen::RowVector3d dir(1.0, 0.7, -0.5);
+      auto at = [&](double t) { return Points3(x_ref + amp * std::sin(omega * t) * psi * dir); };
+      const FreeStream fs{1.0, Eigen::Vector3d(0.5, 0, 0), 1.0 / 1.4};
+      FlowOptions opt;
+      opt.lumped_mass = lumped;
+      DualOptions dual;
+      dual.smoothing = eps;
+      dual.cfl = eps > 0 ? 4.0 : 2.0;
+      DualTimeFlow flow(build_edge_topology(mesh.x, mesh.tet, mesh.faces), fs, opt, dual, comm, comm);
+      State w = uniform_state(x_ref.rows(), fs, 1.4);
+      flow.start(at(0.0), w);
+      const double dt = 1.0 / 16;
+      double dev = 0;
+      for (int n = 0; n < 8; ++n) {
+        flow.begin_step(dt);
+        flow.set_end_mesh(at((n + 1) * dt));
+        for (int it = 0; it < 15; ++it) (void)flow.iterate(w);
+        flow.end_step(w);
+        dev = std::max(dev, max_deviation(w, fs, 1.4));
+      }
+      BOOST_TEST_MESSAGE((lumped ? "lumped" : "consistent")
+                         << " mass, smoothing " << eps << ": max deviation after 8 steps " << dev);
+      BOOST_TEST(dev < 1e-12);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(fixed_mesh_pulse_converges_at_second_order_to_the_explicit_run) {
+  // The acoustic pulse tube (40 cells, pulse 1e-3) to t = 0.3: the explicit scheme at CFL 0.1
+  // (its own time error ~1e-2 of the differences below) against the dual scheme at 20, 40 and
+  // 80 steps (dt = 4.4, 2.2, 1.1 explicit CFL-0.8 steps; 4.4 to 18 steps per pulse width
+  // sigma / (u + a)), each converged in pseudo time by 1e-8. BDF2 (BDF1 first step): the
+  // difference falls by 4 per halving once resolved (measured at 10, 20, 40 steps: orders 1.3
+  // and 1.7, not yet asymptotic; here 1.70 and 1.86). Bounds: orders > 1.6 and > 1.8.
+  par::SingleRank comm;
+  Pulse p(40);
+  FlowOptions ex_opt;
+  ex_opt.cfl = 0.1;
+  FlowSolver ex(build_edge_topology(p.mesh.x, p.mesh.tet, p.mesh.faces), p.fs, ex_opt, comm, comm);
+  ex.set_mesh(p.mesh.x);
+  State w_ex = p.w0;
+  const double t_end = 0.3;
+  const int n_ex = static_cast<int>(std::ceil(t_end / ex.stable_time_step(w_ex)));
+  for (int n = 0; n < n_ex; ++n) ex.step(w_ex, t_end / n_ex);
+  std::vector<double> diff;
+  for (const int steps : {20, 40, 80}) {
+    DualOptions dual;
+    dual.inner_drop = 1e-8;
+    dual.inner_max = 400;
+    DualTimeFlow flow(build_edge_topology(p.mesh.x, p.mesh.tet, p.mesh.faces), p.fs, FlowOptions{}, dual, comm, comm);
+    State w = p.w0;
+    flow.start(p.mesh.x, w);
+    int total = 0;
+    for (int n = 0; n < steps; ++n) {
+      flow.begin_step(t_end / steps);
+      const auto rep = flow.solve(w);
+      total += rep.iterations;
+      BOOST_TEST(rep.converged);
+      flow.end_step(w);
+    }
+    diff.push_back(max_difference(w, w_ex) / 1e-3);
+    BOOST_TEST_MESSAGE(steps << " dual steps: max |W - W_explicit| / pulse " << diff.back() << ", " << total / steps
+                             << " pseudo iterations per step");
+  }
+  const double o1 = std::log2(diff[0] / diff[1]), o2 = std::log2(diff[1] / diff[2]);
+  BOOST_TEST_MESSAGE("orders " << o1 << ", " << o2);
+  BOOST_TEST(o2 > 1.8);
+  BOOST_TEST(o1 > 1.6);
+}
+
+BOOST_AUTO_TEST_CASE(accelerators_cut_the_inner_iterations) {
+  // Pseudo iterations to a drop of 1e-3 per physical step, pulse tube of 80 cells, 5 physical
+  // steps of 24 explicit steps each (dt / dtau large, as in a flutter run, where the physical
+  // step is ~400 explicit steps of the smallest cell): the plain smoother (CFL 2) against
+  // implicit residual smoothing (eps 0.5 with CFL 4; eps 1 with CFL 6 diverged here), and
+  // without the point-implicit physical term. Measured 35, 31 and 35 iterations: smoothing
+  // gains ~10 % in iterations on this tube (3 x 3 cells across, 3/4 of the nodes on walls) and
+  // costs ~25 % more per iteration; the FX-35 figures are in docs/coupled-run.md.
+  par::SingleRank comm;
+  Pulse p(80);
+  struct Variant {
+    const char* name;
+    double cfl, eps;
+    bool point_implicit;
+  };
+  const Variant variants[] = {{"plain CFL 2", 2.0, 0.0, true},
+                              {"smoothing 0.5, CFL 4", 4.0, 0.5, true},
+                              {"plain, no point-implicit term", 2.0, 0.0, false}};
+  std::vector<double> per_step;
+  for (const auto& v : variants) {
+    DualOptions dual;
+    dual.cfl = v.cfl;
+    dual.smoothing = v.eps;
+    dual.point_implicit = v.point_implicit;
+    dual.inner_max = 500;
+    DualTimeFlow flow(build_edge_topology(p.mesh.x, p.mesh.tet, p.mesh.faces), p.fs, FlowOptions{}, dual, comm, comm);
+    State w = p.w0;
+    flow.start(p.mesh.x, w);
+    int total = 0;
+    bool ok = true;
+    for (int n = 0; n < 5; ++n) {
+      flow.begin_step(0.2);
+      const auto rep = flow.solve(w);
+      total += rep.iterations;
+      ok = ok && rep.converged;
+      BOOST_TEST(rep.converged);
+      flow.end_step(w);
+    }
+    per_step.push_back(total / 5.0);
+    BOOST_TEST_MESSAGE(v.name << ": " << per_step.back() << " pseudo iterations per step to 1e-3"
+                              << (ok ? "" : " (NOT converged within 500)") << ", CPU " << flow.timings.total() << " s");
+  }
+  BOOST_TEST(per_step[1] < per_step[0]);
+}
