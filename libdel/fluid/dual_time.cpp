@@ -134,7 +134,7 @@ void DualTimeFlow::begin_step(double dt) {
   DEL_CHECK(levels_ >= 1, "internal error: DualTimeFlow: begin_step before start");
   DEL_REQUIRE(dt > 0, "dual time step " << dt << " must be positive");
   if (levels_ >= 2)
-    DEL_REQUIRE(std::abs(dt / dt_ - 1) < 1e-12,
+    DEL_REQUIRE(std::abs(dt / dt_ - 1) < 1e-8,  // the last step of a run: the end time minus the summed steps
                 "dual time stepping: BDF2 needs equal steps (" << dt << " s after " << dt_ << " s)");
   dt_ = dt;
   x1_ = x0_;  // geom1_ is already of x[n]: the previous end mesh, or the start's

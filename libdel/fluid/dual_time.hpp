@@ -91,8 +91,9 @@ class DualTimeFlow {
   /// Geometry of the end mesh x[n+1] (after end_step: of x[n]).
   [[nodiscard]] const EdgeGeometry& geometry() const { return geom1_; }
   [[nodiscard]] const Points3& positions() const { return x1_; }
-  [[nodiscard]] const Points3& previous_positions() const { return x0_; }
-  [[nodiscard]] const State& previous_state() const { return w0_; }
+  /// Between steps: the level before the current one, W[n-1] and x[n-1] (valid when bdf2()).
+  [[nodiscard]] const Points3& positions_before() const { return xm_; }
+  [[nodiscard]] const State& state_before() const { return wm_; }
   /// BDF mesh velocity at the end of the current step (zero on a fixed mesh).
   [[nodiscard]] const Points3& mesh_velocity() const { return u1_; }
   /// The unsteady residual of the last stage-1 evaluation.

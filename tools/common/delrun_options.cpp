@@ -85,6 +85,41 @@ void add_delrun_options(CLI::App& app, DelrunCommandLine& cl) {
       ->group(cg);
   app.add_flag("--no-plot", cl.no_plot, "No response.png at the end")->group(cg);
 
+  const char* dg = "Time scheme (coupled run)";
+  auto& du = co.dual;
+  app.add_option("--time-scheme", d.time_scheme,
+                 "'explicit': the five-stage DEL step at the stable step (docs/method.md 7); 'dual': dual time "
+                 "stepping, BDF2 flow converged in pseudo time, Newmark plate with physical mass, strongly coupled "
+                 "(docs/method.md 9); with --rigid the flow alone")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_option("--steps-per-cycle", du.steps_per_cycle,
+                 "dual: physical steps per first-bending period (unless --dt), rounded to end on the end time")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_option("--inner-drop", du.inner_drop, "dual: inner iterations stop when the residual has fallen by this")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_option("--inner-max", du.inner_max, "dual: ... or after this many pseudo iterations per step")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_option("--couple-every", du.couple_every,
+                 "dual: pseudo iterations between updates of the plate, wing surface and mesh")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_option("--pseudo-cfl", du.pseudo_cfl, "dual: CFL of the local pseudo-time steps")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_option("--residual-smoothing", du.smoothing,
+                 "dual: implicit residual smoothing coefficient on the edge graph (0: off; with ~0.5 raise "
+                 "--pseudo-cfl to ~4)")
+      ->capture_default_str()
+      ->group(dg);
+  app.add_flag("--dual-remedies", du.remedies,
+               "dual: the plate mass with the explicit run's remedies (--rotary-scaling, --selective-mass) "
+               "instead of the physical one, to compare the schemes on the same plate")
+      ->group(dg);
+
   const char* s = "Structure (coupled and structure-only runs)";
   app.add_option("--kick-mode", o.kick_mode, "Mode to kick: 1-based index or label (1B, 1T, 2B, ...)")
       ->capture_default_str()

@@ -59,6 +59,10 @@ std::string checksum(const CoupledState& s, const CheckpointExtras& e) {
   h.add(m.t_last);
   for (const Points3* p : {&m.x_prev, &m.x_start, &m.u_last})
     h.add(p->data(), sizeof(double) * static_cast<std::size_t>(p->size()));
+  // The dual scheme's level n-1 and plate acceleration (empty, so adding nothing, otherwise).
+  h.add(s.w_prev.data(), sizeof(double) * static_cast<std::size_t>(s.w_prev.size()));
+  h.add(s.x_prev.data(), sizeof(double) * static_cast<std::size_t>(s.x_prev.size()));
+  h.add(s.a.data(), sizeof(double) * static_cast<std::size_t>(s.a.size()));
   return h.hex();
 }
 
@@ -120,6 +124,12 @@ std::string write_checkpoint(const std::string& dir, const CoupledState& s, cons
       write_rows(g, "x_start", s.motion.x_start);
       write_rows(g, "u_last", s.motion.u_last);
     }
+    if (s.w_prev.size() > 0) {  // dual time stepping: the level before (BDF2)
+      const auto g = r.create_group("level_before");
+      g.write<double>("w", span_of(s.w_prev), {n, 5});
+      write_rows(g, "x", s.x_prev);
+    }
+    if (s.a.size() > 0) r.write<double>("a", span_of(s.a), {static_cast<std::uint64_t>(s.a.size())});
     out.commit();
   }
   const auto all = list_checkpoints(dir);
@@ -163,6 +173,17 @@ Checkpoint read_checkpoint(const std::string& path) {
     s.motion.x_prev = read_rows3(g, "x_prev", n);
     s.motion.x_start = read_rows3(g, "x_start", n);
     s.motion.u_last = read_rows3(g, "u_last", n);
+  }
+  if (r.has("level_before")) {
+    const auto g = r.open_group("level_before");
+    const auto wp = g.read<double>("w", {n, 5});
+    s.w_prev.resize(5, static_cast<Index>(n));
+    std::copy(wp.begin(), wp.end(), s.w_prev.data());
+    s.x_prev = read_rows3(g, "x", n);
+  }
+  if (r.has("a")) {
+    const auto a = r.read<double>("a");
+    s.a = Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Index>(a.size()));
   }
   const std::string stored = r.attr_string("checksum"), actual = checksum(s, c.extras);
   DEL_REQUIRE(stored == actual,

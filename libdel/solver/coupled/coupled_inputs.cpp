@@ -85,6 +85,12 @@ std::string fingerprint(const CoupledInputs& in, const CoupledRunOptions& o, con
   // Appended only for the per-step mode, so that stage-mode run folders of earlier versions resume.
   if (o.mesh_update == MeshUpdate::step) os << "mesh_update step\n";
   if (o.spring_exponent != 1) os << "spring_exponent " << o.spring_exponent << "\n";
+  if (o.time_scheme == TimeScheme::dual) {  // appended only for the dual scheme (explicit folders resume)
+    const auto& d = o.dual;
+    os << "time_scheme dual\nsteps_per_cycle " << d.steps_per_cycle << "\ninner_drop " << d.inner_drop << "\ninner_max "
+       << d.inner_max << "\ncouple_every " << d.couple_every << "\npseudo_cfl " << d.pseudo_cfl << "\nsmoothing "
+       << d.smoothing << "\nremedies " << d.remedies << "\n";
+  }
   return os.str();
 }
 

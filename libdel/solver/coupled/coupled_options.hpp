@@ -20,6 +20,22 @@ namespace del::coupled {
 ///          its loads and the air still exchange forces in every stage.
 enum class MeshUpdate { stage, step };
 
+/// How the run marches in time (`--time-scheme`): the explicit five-stage DEL step at the stable
+/// step (docs/method.md section 7), or dual time stepping at a physical step chosen for accuracy
+/// (BDF2 flow with pseudo-time inner iterations, Newmark plate, strong coupling: section 9).
+enum class TimeScheme { explicit_rk, dual };
+
+/// The dual scheme's settings (`--steps-per-cycle`, `--inner-drop`, ...; docs/coupled-run.md).
+struct DualRunOptions {
+  double steps_per_cycle = 100;  ///< physical steps per first-bending period (unless --dt)
+  double inner_drop = 1e-3;      ///< inner iterations stop at this residual drop ...
+  int inner_max = 60;            ///< ... or after this many
+  int couple_every = 4;          ///< pseudo iterations between plate and mesh updates
+  double pseudo_cfl = 2.0;       ///< CFL of the local pseudo-time steps
+  double smoothing = 0.0;        ///< implicit residual smoothing coefficient (0: off)
+  bool remedies = false;         ///< plate mass with the explicit run's stable-step remedies (default physical)
+};
+
 struct CoupledRunOptions {
   std::string mesh, wing, modes, run_dir;  ///< inputs and run folder (the program fills them)
   std::string start_flow;  ///< flow.h5 of the steady rigid-wing flow to start from ("" : computed in <run>/steady/)
@@ -46,6 +62,9 @@ struct CoupledRunOptions {
   double spring_exponent = 1;                 ///< edge stiffness k = 1 / L^p (Batina: p = 1); p > 1 stiffens the
                                               ///< small cells at the wing so they follow it more rigidly
   MeshUpdate mesh_update = MeshUpdate::step;  ///< when the mesh moves (see MeshUpdate)
+
+  TimeScheme time_scheme = TimeScheme::explicit_rk;
+  DualRunOptions dual;
 
   // Steady start-up (when no --start-flow): local time steps to this drop, at most this many steps.
   double steady_drop = 1e-4;

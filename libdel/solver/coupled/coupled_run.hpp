@@ -29,6 +29,7 @@ struct CoupledRunSummary {
   double output_seconds = 0;  ///< wall time of history, snapshots, checkpoints, status
   CoupledTimings timings;     ///< CPU seconds per part
   double air_work = 0;        ///< J: work done by the air on the wing
+  long inner_iterations = 0;  ///< dual scheme: pseudo iterations of this run's steps (0: explicit)
   Index n_nodes = 0, n_tets = 0;
   std::string checkpoint;   ///< the last one written
   std::string steady_flow;  ///< flow.h5 of the steady start-up this run computed ("" : given or resumed)

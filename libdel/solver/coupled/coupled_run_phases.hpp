@@ -13,6 +13,7 @@
 // construction and `comm_`); an implicit (dual time-stepping) scheme changes advance(), the one
 // place the march takes a step.
 #include <deque>
+#include <memory>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -26,6 +27,8 @@
 #include "libdel/solver/coupled/checkpoint.hpp"
 #include "libdel/solver/coupled/coupled_inputs.hpp"
 #include "libdel/solver/coupled/coupled_run.hpp"
+#include "libdel/solver/coupled/coupled_stepper.hpp"
+#include "libdel/solver/coupled/dual_system.hpp"
 #include "libdel/solver/coupled/snapshots.hpp"
 #include "libdel/solver/coupled/status_file.hpp"
 #include "libdel/solver/coupled/wing_interface.hpp"
@@ -64,6 +67,7 @@ class CoupledRun {
   // ---- the phases, in order ----
   void open_folder();
   void build_solvers();
+  void build_dual();  ///< build_solvers of --time-scheme dual (dual_solvers.cpp)
   void initial_state();
   void open_outputs();
   void march();
@@ -107,7 +111,11 @@ class CoupledRun {
   std::optional<WingInterface> wing_;
   std::optional<motion::InteriorMotion> mesh_motion_;
   double plate_dt_;  ///< the plate's stable step (infinite when rigid)
-  std::optional<CoupledSystem> sys_;
+  // The dual scheme's flow, plate model and implicit integrator (--time-scheme dual).
+  std::optional<fluid::DualTimeFlow> dual_flow_;
+  std::optional<corotational::CorotationalPlate> dual_model_;
+  std::optional<corotational::ImplicitDynamics> implicit_;
+  std::unique_ptr<CoupledStepper> sys_;  ///< ExplicitStepper or DualSystem
 
   // ---- initial_state ----
   double period_ = 0, end_time_ = 0;  ///< first-bending period, end of the run (s)

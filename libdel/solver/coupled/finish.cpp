@@ -19,11 +19,12 @@ void CoupledRun::finish() {
   flowrun::RunPoint at;
   at.time = sys_->time();
   at.step = sys_->step_count();
-  at.residual = flow_->residual_rms();
+  at.residual = sys_->residual();
   at.status = "end-time";
-  write_flow_file((run_ / "flow.h5").string(), prov_, *in_.mesh_file, in_.wing_file.get(), final_mesh,
-                  sys_->flow_state(), c, in_.reference, at,
-                  flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference));
+  write_flow_file(
+      (run_ / "flow.h5").string(), prov_, *in_.mesh_file, in_.wing_file.get(), final_mesh, sys_->flow_state(), c,
+      in_.reference, at,
+      flowrun::wing_coefficients(flow_->topology(), sys_->positions(), sys_->flow_state(), c, in_.reference));
   history_.reset();  // flushes and closes: the run folder is complete for its readers
   sum_.output_seconds = output_seconds_;
   sum_.status = "finished";

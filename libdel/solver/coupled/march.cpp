@@ -18,7 +18,8 @@ bool CoupledRun::done() const {
 
 double CoupledRun::next_step_size() {
   const auto& c = in_.conditions;
-  double dt = c.dt > 0 ? c.dt : sys_->stable_time_step(plate_dt_);
+  // The dual scheme's step is its own (--dt or --steps-per-cycle, rounded to end on the end time).
+  double dt = c.dt > 0 && o_.time_scheme == TimeScheme::explicit_rk ? c.dt : sys_->stable_time_step(plate_dt_);
   // The last step ends exactly on the end time; a remainder within 1e-9 dt of dt (rounding of
   // the sum of the steps) is that last step, not a step and a sliver.
   const bool final_step = end_time_ - sys_->time() <= dt * (1 + 1e-9);
@@ -37,6 +38,7 @@ void CoupledRun::advance(double dt) {
                                << sys_->step_start().step << ") saved to " << sum_.checkpoint);
   }
   dt_last_ = dt;
+  sum_.inner_iterations += sys_->inner().iterations;
 }
 
 void CoupledRun::report_progress(Progress& progress) const {

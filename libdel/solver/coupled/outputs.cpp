@@ -30,7 +30,9 @@ const std::vector<std::string> history_columns = {"time",
                                                   "external_work",
                                                   "min_volume_ratio",
                                                   "min_quality",
-                                                  "residual"};
+                                                  "residual",
+                                                  "inner_iterations",
+                                                  "inner_drop"};
 
 }  // namespace
 
@@ -81,7 +83,8 @@ void CoupledRun::record() {
   const auto& st = sys_->plate_state();
   const Eigen::VectorXd rigid;  // no plate displacements
   const solver::TipMotion tip = solver::tip_motion(in_.plate.mesh, in_.tip, o_.rigid ? rigid : st.q);
-  const auto k = flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference);
+  const auto k = flowrun::wing_coefficients(flow_->topology(), sys_->positions(), sys_->flow_state(), c, in_.reference);
+  const InnerStats inner = sys_->inner();
   cl_last_ = k.cl;
   const auto& e = sys_->energies();
   const auto& v = sys_->volumes();
@@ -106,7 +109,9 @@ void CoupledRun::record() {
                         e.air_work,
                         v.min_ratio,
                         v.min_quality,
-                        flow_->residual_rms()};
+                        sys_->residual(),
+                        static_cast<double>(inner.iterations),
+                        inner.drop};
   history_->add_series(row);
   if (!o_.rigid && sys_->step_count() % o_.state_every == 0)
     history_->add_state(sys_->time(), std::span<const double>(st.q.data(), static_cast<std::size_t>(st.q.size())),

@@ -14,6 +14,10 @@ void CoupledRun::build_solvers() {
   flow_.emplace(fluid::build_edge_topology(in_.mesh.x, in_.mesh.tets, in_.mesh.faces), c.free_stream(), c.numerics,
                 comm_, comm_);
   flow_->set_mesh(in_.mesh.x);
+  if (o_.time_scheme == TimeScheme::dual) {
+    build_dual();  // dual_solvers.cpp
+    return;
+  }
   const auto& plate_mesh = in_.plate.mesh;
   CoupledSystem::Parts parts;
   if (!o_.rigid) {
@@ -33,7 +37,7 @@ void CoupledRun::build_solvers() {
        << lim.out_of_plane << " (out-of-plane) rad/s -> stable step " << plate_dt_ << " s";
     log_.note(os.str());
   }
-  sys_.emplace(*flow_, parts, c.gamma, o_.mesh_update);
+  sys_ = std::make_unique<ExplicitStepper>(*flow_, parts, c.gamma, o_.mesh_update);
   if (c.dt > 0)
     DEL_REQUIRE(c.dt <= plate_dt_, "--dt " << c.dt << " s exceeds the plate's stable step " << plate_dt_ << " s");
 }

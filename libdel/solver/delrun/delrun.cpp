@@ -26,6 +26,9 @@ DelrunResult run_coupled_mode(DelrunOptions& d, const io::Provenance& prov, cons
   DEL_REQUIRE(d.mesh_update == "stage" || d.mesh_update == "step",
               "--mesh-update '" << d.mesh_update << "': give 'stage' or 'step'");
   co.mesh_update = d.mesh_update == "step" ? coupled::MeshUpdate::step : coupled::MeshUpdate::stage;
+  DEL_REQUIRE(d.time_scheme == "explicit" || d.time_scheme == "dual",
+              "--time-scheme '" << d.time_scheme << "': give 'explicit' or 'dual'");
+  co.time_scheme = d.time_scheme == "dual" ? coupled::TimeScheme::dual : coupled::TimeScheme::explicit_rk;
   const auto r = coupled::run_coupled(co, d.flow, d.structure, prov, log);
   const auto& t = r.timings;
   const double steps = std::max<double>(1.0, static_cast<double>(r.steps_this_run));
@@ -35,7 +38,10 @@ DelrunResult run_coupled_mode(DelrunOptions& d, const io::Provenance& prov, cons
      << r.steps << " steps, " << r.steps_this_run << " this run, " << r.seconds << " s wall); per step CPU ms: flow "
      << 1e3 * t.flow / steps << ", mesh motion " << 1e3 * t.motion / steps << ", structure "
      << 1e3 * t.structure / steps << ", coupling " << 1e3 * t.coupling / steps << ", output (wall) "
-     << 1e3 * r.output_seconds / steps << "; work of the air " << r.air_work << " J; checkpoint " << r.checkpoint;
+     << 1e3 * r.output_seconds / steps << "; work of the air " << r.air_work << " J";
+  if (r.inner_iterations > 0)
+    os << "; " << static_cast<double>(r.inner_iterations) / steps << " inner iterations per step";
+  os << "; checkpoint " << r.checkpoint;
   log.result(os.str());
   DelrunResult res;
   res.mode = Mode::coupled;

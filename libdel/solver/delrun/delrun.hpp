@@ -22,9 +22,10 @@ struct DelrunOptions {
   std::vector<std::string> inputs;  ///< see above
   std::string run_dir;              ///< -o
   bool structure_only = false;
-  std::string max_wall;              ///< coupled: "3600", "90m", "12h" ("" : no limit)
-  std::string mesh_update = "step";  ///< coupled: "stage" or "step"
-  flowrun::FlowRunOptions flow;      ///< conditions and numerics (flow and coupled runs)
+  std::string max_wall;                  ///< coupled: "3600", "90m", "12h" ("" : no limit)
+  std::string mesh_update = "step";      ///< coupled: "stage" or "step"
+  std::string time_scheme = "explicit";  ///< coupled: "explicit" or "dual"
+  flowrun::FlowRunOptions flow;          ///< conditions and numerics (flow and coupled runs)
   coupled::CoupledRunOptions coupled;
   solver::StructureRunOptions structure;  ///< kick, mass scaling, safety (coupled and structure-only runs)
 };

@@ -78,8 +78,13 @@ void write_xdmf(const std::string& xdmf, const std::string& h5_name, Index n, In
 
 Coefficients wing_coefficients(const fluid::FlowSolver& s, const fluid::State& w, const FlowConditions& c,
                                const Reference& ref) {
-  const auto load = fluid::pressure_load(s.topology(), s.positions(), w, c.gamma, fluid::BoundaryKind::moving_wall,
-                                         c.pressure(), ref.moment_point);
+  return wing_coefficients(s.topology(), s.positions(), w, c, ref);
+}
+
+Coefficients wing_coefficients(const fluid::EdgeTopology& topo, const Points3& x, const fluid::State& w,
+                               const FlowConditions& c, const Reference& ref) {
+  const auto load =
+      fluid::pressure_load(topo, x, w, c.gamma, fluid::BoundaryKind::moving_wall, c.pressure(), ref.moment_point);
   const double a = c.alpha_deg * M_PI / 180.0, qs = c.dynamic_pressure() * ref.area;
   Coefficients k;
   k.cl = (-std::sin(a) * load.force.x() + std::cos(a) * load.force.z()) / qs;

@@ -29,6 +29,9 @@ struct Coefficients {
 /// (cos a, 0, sin a) (a the angle of attack), CM = M_y / (q S c) (nose up positive).
 [[nodiscard]] Coefficients wing_coefficients(const fluid::FlowSolver& s, const fluid::State& w, const FlowConditions& c,
                                              const Reference& ref);
+/// The same on a mesh at positions x (the coupled run's current mesh, whatever solver moved it).
+[[nodiscard]] Coefficients wing_coefficients(const fluid::EdgeTopology& topo, const Points3& x, const fluid::State& w,
+                                             const FlowConditions& c, const Reference& ref);
 
 /// Writes <path> (atomically) and <path without .h5>.xdmf. `residual_rho` (n values or empty):
 /// the last density residual per node divided by its lumped mass (where a run does not converge).

@@ -69,7 +69,9 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
   };
   structure::SparseMatrix k;
   double scale = 0;
-  Eigen::VectorXd r = residual(q, true, &k, scale);
+  // The residual alone (internal force, ~50 times cheaper than the tangent) decides whether
+  // another iteration is needed; the tangent is formed only for the iterations that solve.
+  Eigen::VectorXd r = residual(q, false, nullptr, scale);
   for (int it = 0;; ++it) {
     const double e = r.norm() / scale;
     rep.residuals.push_back(e);
@@ -82,10 +84,21 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
     // round-off, ~1e-16 E h L per freedom, can exceed the relative tolerance at small amplitudes.
     // A residual that Newton no longer halves and that lies below `floor` (relative) or that
     // round-off estimate (absolute) is at the floor and accepted.
-    if (it >= 2 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] && (e < opt_.floor || r.norm() < noise_))
+    if (it >= 2 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] &&
+        (e < opt_.floor || r.norm() < noise_))
       rep.converged = true;
     if (rep.converged || it == opt_.max_iterations) break;
-    solver_.compute(structure::restrict(k, dofs_) + c * mass_free_);
+    double s_k = 0;
+    (void)residual(q, true, &k, s_k);  // the tangent at q (its residual is r again)
+    const structure::SparseMatrix jac = structure::restrict(k, dofs_) + c * mass_free_;
+    // The pattern of the tangent is that of the mesh (every element's 15 x 15 block, zeros kept):
+    // analysed once, factorised numerically every iteration.
+    if (!analysed_ || jac.nonZeros() != pattern_nonzeros_) {
+      solver_.analyzePattern(jac);
+      pattern_nonzeros_ = jac.nonZeros();
+      analysed_ = true;
+    }
+    solver_.factorize(jac);
     DEL_CHECK(solver_.info() == Eigen::Success,
               "implicit plate: the tangent K + 4 M / dt^2 is singular at t = " << start.s.time + dt);
     const Eigen::VectorXd dq = dofs_.expand(solver_.solve(r));
@@ -100,7 +113,8 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
       r_try = residual(q_try, false, nullptr, s_try);
     }
     q = q_try;
-    r = residual(q, true, &k, scale);
+    r = r_try;
+    scale = s_try;
   }
   if (!rep.converged) {
     std::ostringstream os;

@@ -95,6 +95,7 @@ class ImplicitDynamics {
   structure::SparseMatrix mass_free_;
   Eigen::SimplicialLDLT<structure::SparseMatrix> solver_;
   bool analysed_ = false;
+  Index pattern_nonzeros_ = 0;
   double noise_ = 0;               // absolute round-off estimate of the residual (N)
   Eigen::VectorXd f_ext_, f_int_;  // work arrays
 };

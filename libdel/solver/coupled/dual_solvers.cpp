@@ -1,0 +1,62 @@
+// Phase 2 of the coupled run for --time-scheme dual: the dual time-stepping flow on the whole mesh
+// and, unless the wing is rigid, the implicit plate (physical mass unless the remedies are asked
+// for), the wing interface and the mesh motion; the physical step from --dt or --steps-per-cycle,
+// rounded so that a whole number of equal steps (BDF2 needs them equal) ends on the end time.
+#include <cmath>
+#include <sstream>
+
+#include "libdel/core/error.hpp"
+#include "libdel/motion/node_roles.hpp"
+#include "libdel/solver/coupled/coupled_run_phases.hpp"
+#include "libdel/structure/corotational/mass.hpp"
+
+namespace del::coupled {
+
+void CoupledRun::build_dual() {
+  const auto& c = in_.conditions;
+  const auto& d = o_.dual;
+  DEL_REQUIRE(d.steps_per_cycle >= 4 && d.steps_per_cycle <= 1e6,
+              "--steps-per-cycle " << d.steps_per_cycle << " is outside [4, 1e6]");
+  const double period = 1.0 / in_.first_bending_hz;
+  const double end_time = o_.duration ? *o_.duration : o_.cycles * period;
+  const double target = c.dt > 0 ? c.dt : period / d.steps_per_cycle;
+  const double n_steps = std::max(1.0, std::round(end_time / target));
+  const double dt = end_time / n_steps;
+  fluid::DualOptions fd;
+  fd.cfl = d.pseudo_cfl;
+  fd.smoothing = d.smoothing;
+  fd.inner_drop = d.inner_drop;
+  fd.inner_max = d.inner_max;
+  dual_flow_.emplace(flow_->topology(), c.free_stream(), c.numerics, fd, comm_, comm_);
+  DualSystem::Parts parts;
+  std::ostringstream os;
+  os << "dual time stepping: dt = " << dt << " s (" << period / dt << " steps per first-bending cycle), inner drop "
+     << d.inner_drop << " or at most " << d.inner_max << " iterations, pseudo CFL " << d.pseudo_cfl;
+  if (d.smoothing > 0) os << " with residual smoothing " << d.smoothing;
+  if (!o_.rigid) {
+    const auto& plate_mesh = in_.plate.mesh;
+    dual_model_.emplace(plate_mesh, in_.plate.material);
+    const structure::SparseMatrix mass =
+        d.remedies ? corotational::scaled_mass(plate_mesh, in_.plate.material,
+                                               {so_.rotary_scaling, so_.in_plane_scaling, so_.in_plane_selective})
+                   : structure::assemble_mass(plate_mesh, in_.plate.material);
+    corotational::ImplicitOptions io;
+    io.tolerance = 1e-8;  // above the round-off floor of the corotational force at flutter amplitudes
+    implicit_.emplace(*dual_model_, mass, io);
+    wing_.emplace(plate_mesh, in_.coupling);
+    const auto roles = motion::roles_from_tags(in_.node_tags);
+    motion::SpringOptions sp;
+    sp.sweeps = o_.spring_sweeps;
+    sp.tolerance = o_.spring_tolerance;
+    sp.stiffness_exponent = o_.spring_exponent;
+    mesh_motion_.emplace(in_.mesh.x, flow_->topology().edge, in_.mesh.tets, roles, sp);
+    parts = {&plate_mesh, &*implicit_, &*wing_, &*mesh_motion_};
+    os << "; plate " << plate_mesh.n_nodes() << " nodes, Newmark average acceleration, "
+       << (d.remedies ? "mass with the explicit run's remedies" : "physical mass") << "; plate and mesh every "
+       << d.couple_every << " pseudo iterations";
+  }
+  log_.note(os.str());
+  sys_ = std::make_unique<DualSystem>(*dual_flow_, parts, c.gamma, dt, d.couple_every);
+}
+
+}  // namespace del::coupled
