@@ -121,7 +121,8 @@ void DualSystem::step(double dt) {
     while (!converged && inner_.iterations < opt.inner_max) {
       {
         CpuScope t(timings_.structure);
-        const auto rep = parts_.dynamics->step(s_, dt, load, end_, inner_.couplings > 0 ? &end_.s.q : nullptr);
+        const bool later = inner_.couplings > 0;  // the step's later solves: the previous iterate, its tangent
+        const auto rep = parts_.dynamics->step(s_, dt, load, end_, later ? &end_.s.q : nullptr, later);
         newton_ += rep.iterations;
       }
       {

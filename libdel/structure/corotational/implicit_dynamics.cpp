@@ -42,7 +42,7 @@ double ImplicitDynamics::equilibrium_acceleration(const Eigen::VectorXd& q, cons
 }
 
 NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const EndLoad& load, ImplicitState& end,
-                                    const Eigen::VectorXd* guess) {
+                                    const Eigen::VectorXd* guess, bool reuse_tangent) {
   DEL_CHECK(dt > 0, "internal error: implicit plate step dt = " << dt);
   DEL_CHECK(&start != &end, "internal error: implicit plate step: start and end alias");
   const Index n = plate_.n_dofs();
@@ -84,23 +84,27 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
     // round-off, ~1e-16 E h L per freedom, can exceed the relative tolerance at small amplitudes.
     // A residual that Newton no longer halves and that lies below `floor` (relative) or that
     // round-off estimate (absolute) is at the floor and accepted.
-    if (it >= 2 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] &&
-        (e < opt_.floor || r.norm() < noise_))
+    if (it >= 2 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] && (e < opt_.floor || r.norm() < noise_))
       rep.converged = true;
     if (rep.converged || it == opt_.max_iterations) break;
-    double s_k = 0;
-    (void)residual(q, true, &k, s_k);  // the tangent at q (its residual is r again)
-    const structure::SparseMatrix jac = structure::restrict(k, dofs_) + c * mass_free_;
-    // The pattern of the tangent is that of the mesh (every element's 15 x 15 block, zeros kept):
-    // analysed once, factorised numerically every iteration.
-    if (!analysed_ || jac.nonZeros() != pattern_nonzeros_) {
-      solver_.analyzePattern(jac);
-      pattern_nonzeros_ = jac.nonZeros();
-      analysed_ = true;
+    const bool slow = it >= 1 && e > 0.25 * rep.residuals[static_cast<std::size_t>(it - 1)];
+    if (!reuse_tangent || !have_factor_ || factor_dt_ != dt || slow) {
+      double s_k = 0;
+      (void)residual(q, true, &k, s_k);  // the tangent at q (its residual is r again)
+      const structure::SparseMatrix jac = structure::restrict(k, dofs_) + c * mass_free_;
+      // The pattern of the tangent is that of the mesh (every element's 15 x 15 block, zeros
+      // kept): analysed once, factorised numerically every time.
+      if (!analysed_ || jac.nonZeros() != pattern_nonzeros_) {
+        solver_.analyzePattern(jac);
+        pattern_nonzeros_ = jac.nonZeros();
+        analysed_ = true;
+      }
+      solver_.factorize(jac);
+      DEL_CHECK(solver_.info() == Eigen::Success,
+                "implicit plate: the tangent K + 4 M / dt^2 is singular at t = " << start.s.time + dt);
+      have_factor_ = true;
+      factor_dt_ = dt;
     }
-    solver_.factorize(jac);
-    DEL_CHECK(solver_.info() == Eigen::Success,
-              "implicit plate: the tangent K + 4 M / dt^2 is singular at t = " << start.s.time + dt);
     const Eigen::VectorXd dq = dofs_.expand(solver_.solve(r));
     // Backtracking on |r|: a full Newton step from a poor start (the membrane of a large step
     // along a bending shape is ~1e3 times stiffer than the bending) can overshoot; halving keeps

@@ -81,8 +81,11 @@ class ImplicitDynamics {
   /// Newton starts from the constant-acceleration predictor q + dt v + dt^2/2 a, or from `guess`
   /// when given (the previous iterate of the coupled run's inner loop). Throws del::Error
   /// (Exit::compute) when Newton does not converge.
+  /// `reuse_tangent`: keep the factorised tangent of the previous call (same dt) while the
+  /// residual falls at least 4 times per iteration (modified Newton), refreshing it otherwise:
+  /// for the repeated solves of one step in the coupled inner loop, whose loads change little.
   NewtonReport step(const ImplicitState& start, double dt, const EndLoad& load, ImplicitState& end,
-                    const Eigen::VectorXd* guess = nullptr);
+                    const Eigen::VectorXd* guess = nullptr, bool reuse_tangent = false);
 
   /// 1/2 v^T M v (J).
   [[nodiscard]] double kinetic_energy(const Eigen::VectorXd& v) const;
@@ -96,6 +99,8 @@ class ImplicitDynamics {
   Eigen::SimplicialLDLT<structure::SparseMatrix> solver_;
   bool analysed_ = false;
   Index pattern_nonzeros_ = 0;
+  bool have_factor_ = false;  // solver_ holds a factorised tangent for factor_dt_
+  double factor_dt_ = 0;
   double noise_ = 0;               // absolute round-off estimate of the residual (N)
   Eigen::VectorXd f_ext_, f_int_;  // work arrays
 };
