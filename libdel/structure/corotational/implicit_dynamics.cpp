@@ -84,7 +84,7 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
     // round-off, ~1e-16 E h L per freedom, can exceed the relative tolerance at small amplitudes.
     // A residual that Newton no longer halves and that lies below `floor` (relative) or that
     // round-off estimate (absolute) is at the floor and accepted.
-    if (it >= 2 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] && (e < opt_.floor || r.norm() < noise_))
+    if (it >= 1 && e > 0.5 * rep.residuals[static_cast<std::size_t>(it - 1)] && (e < opt_.floor || r.norm() < noise_))
       rep.converged = true;
     if (rep.converged || it == opt_.max_iterations) break;
     const bool slow = it >= 1 && e > 0.25 * rep.residuals[static_cast<std::size_t>(it - 1)];
