@@ -19,9 +19,9 @@ void CoupledRun::finish() {
   flowrun::RunPoint at;
   at.time = sys_->time();
   at.step = sys_->step_count();
-  at.residual = flow_->residual_rms();
+  at.residual = sys_->residual();
   at.status = "end-time";
-  const auto coefficients = flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference);
+  const auto coefficients = wing_coefficients_now();
   const fluid::State w = dom_->gather(sys_->flow_state());  // collective; rank 0 writes
   if (world_.root())
     write_flow_file((run_ / "flow.h5").string(), prov_, *in_.mesh_file, in_.wing_file.get(), final_mesh, w, c,

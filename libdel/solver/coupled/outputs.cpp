@@ -30,7 +30,9 @@ const std::vector<std::string> history_columns = {"time",
                                                   "external_work",
                                                   "min_volume_ratio",
                                                   "min_quality",
-                                                  "residual"};
+                                                  "residual",
+                                                  "inner_iterations",
+                                                  "inner_drop"};
 
 }  // namespace
 
@@ -85,12 +87,20 @@ void CoupledRun::write_snapshot() {
   if (snapshots_) snapshots_->write(sys_->time(), sys_->positions(), w);
 }
 
+flowrun::Coefficients CoupledRun::wing_coefficients_now() const {
+  // On one rank the stepper's end positions (the dual scheme leaves the flow solver on another
+  // configuration); on several, the flow solver's own rows of them (the explicit stepper ends on them).
+  const Points3& x = world_.size() > 1 ? flow_->positions() : sys_->positions();
+  return flowrun::wing_coefficients(flow_->topology(), x, sys_->flow_state(), in_.conditions, in_.reference,
+                                    flow_->reduction());
+}
+
 void CoupledRun::record() {
-  const auto& c = in_.conditions;
   const auto& st = sys_->plate_state();
   const Eigen::VectorXd rigid;  // no plate displacements
   const solver::TipMotion tip = solver::tip_motion(in_.plate.mesh, in_.tip, o_.rigid ? rigid : st.q);
-  const auto k = flowrun::wing_coefficients(*flow_, sys_->flow_state(), c, in_.reference);
+  const auto k = wing_coefficients_now();
+  const InnerStats inner = sys_->inner();
   cl_last_ = k.cl;
   const auto& e = sys_->energies();
   const auto& v = sys_->volumes();
@@ -115,7 +125,9 @@ void CoupledRun::record() {
                         e.air_work,
                         v.min_ratio,
                         v.min_quality,
-                        flow_->residual_rms()};
+                        sys_->residual(),
+                        static_cast<double>(inner.iterations),
+                        inner.drop};
   if (history_) history_->add_series(row);
   if (history_ && !o_.rigid && sys_->step_count() % o_.state_every == 0)
     history_->add_state(sys_->time(), std::span<const double>(st.q.data(), static_cast<std::size_t>(st.q.size())),

@@ -21,6 +21,12 @@ void CoupledRun::build_solvers() {
   flow_->set_mesh(lm.x);
   RankLayout layout;
   if (partitioned) layout = {dom_->local_to_global, dom_->n_owned, &in_.mesh.x};
+  if (o_.time_scheme == TimeScheme::dual) {
+    DEL_REQUIRE(!partitioned, "--time-scheme dual runs on one rank in this version (started on "
+                                  << world_.size() << " ranks); run it without mpirun, or use the explicit scheme");
+    build_dual();  // dual_solvers.cpp
+    return;
+  }
   const auto& plate_mesh = in_.plate.mesh;
   CoupledSystem::Parts parts;
   if (!o_.rigid) {
@@ -43,7 +49,7 @@ void CoupledRun::build_solvers() {
        << lim.out_of_plane << " (out-of-plane) rad/s -> stable step " << plate_dt_ << " s";
     if (world_.root()) log_.note(os.str());
   }
-  sys_.emplace(*flow_, parts, c.gamma, o_.mesh_update, layout);
+  sys_ = std::make_unique<ExplicitStepper>(*flow_, parts, c.gamma, o_.mesh_update, layout);
   if (c.dt > 0)
     DEL_REQUIRE(c.dt <= plate_dt_, "--dt " << c.dt << " s exceeds the plate's stable step " << plate_dt_ << " s");
 }
