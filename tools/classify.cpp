@@ -10,10 +10,12 @@
 
 int main(int argc, char** argv) {
   del::cli::Tool tool("classify",
-                      "Classifies a run from the envelope of its tip plunge and pitch and the kinetic energy per\n"
-                      "mode: stable (decaying, with damping ratio), neutral (constant amplitude), lco (constant\n"
-                      "after a change of amplitude or of dominant mode), unstable (with growth rate), or\n"
-                      "undecided (with the further cycles that would decide it at the current noise).",
+                      "Classifies a run from a least-squares fit of damped sinusoids to its tip plunge and pitch\n"
+                      "and the kinetic energy per mode: stable (decaying, with damping ratio), neutral (constant\n"
+                      "amplitude), lco (constant after a change of amplitude or of dominant mode), unstable (with\n"
+                      "growth rate), or undecided (with the further cycles that would decide it at the current\n"
+                      "noise); the measured frequency with its interval, and the published category and its\n"
+                      "colour (docs/verdict.md).",
                       "  classify history.h5 modal-ke.h5 -o verdict.json\n"
                       "  classify history.h5 --window-cycles 20 -o verdict.json");
   del::post::ClassifyRunOptions o;
@@ -43,7 +45,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.5, 1.0));
   app.add_option("--period", o.classify.period,
-                 "Cycle length in s (default: 1/first-bending frequency from the history, else measured)")
+                 "Cycle length in s (default 0: measured from the response itself; the natural first-bending\n"
+                 "frequency the history records is only reported beside it)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   return tool.run(argc, argv, [&](const del::cli::Context& ctx) {

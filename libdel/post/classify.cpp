@@ -6,63 +6,86 @@
 #include <numbers>
 
 #include "libdel/core/error.hpp"
+#include "libdel/post/sinusoid_fit.hpp"
 
 namespace del::post {
 namespace {
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
-// The envelope points to fit inside [t0, t1]. A response of two close modes beats: its
-// half-swing envelope rises and falls with the beat period, and a fit over part of a beat would
-// report growth or decay that is not there. When the envelope is modulated (two or more crests,
-// found with hysteresis, with troughs at least 20 % below them), the fit uses the crests instead
-// (the envelope of the envelope), which for beating of steady modes is flat; at least three
-// crests are used, reaching back before the window (not before `t_min`) when it holds fewer.
-std::vector<EnvelopePoint> fit_points(const std::vector<EnvelopePoint>& env, double t0, double t1, double t_min,
-                                      bool& beating) {
-  std::vector<EnvelopePoint> win, all;
-  for (const auto& p : env) {
-    if (p.time >= t0 && p.time <= t1) win.push_back(p);
-    if (p.time >= t_min && p.time <= t1) all.push_back(p);
-  }
-  beating = false;
-  const auto crests = envelope_crests(win);
-  if (crests.size() < 2) return win;
-  double lowest = INFINITY, highest = 0;
-  for (const auto& p : win) {
-    if (p.time < crests.front().time || p.time > crests.back().time) continue;
-    lowest = std::min(lowest, p.amplitude);
-    highest = std::max(highest, p.amplitude);
-  }
-  if (!(lowest < 0.8 * highest)) return win;
-  beating = true;
-  auto all_crests = envelope_crests(all);
-  std::vector<EnvelopePoint> use;
-  for (const auto& c : all_crests)
-    if (c.time >= t0) use.push_back(c);
-  const std::size_t before = all_crests.size() - use.size();
-  const std::size_t extra = use.size() < 3 ? std::min(before, 3 - use.size()) : 0;
-  use.insert(use.begin(), all_crests.begin() + static_cast<long>(before - extra),
-             all_crests.begin() + static_cast<long>(before));
-  return use;
+// The components of a fit that count: an amplitude at the window's end of at least a fifth of
+// the largest's (smaller ones are fitted noise or a decayed transient), and a period shorter
+// than the window (a slower one is a drift of the mean, not a cycle).
+std::vector<const SinusoidComponent*> significant(const SinusoidFit& f) {
+  std::vector<const SinusoidComponent*> out;
+  if (!f.ok || f.components.empty()) return out;
+  const double length = f.t1 - f.t0;
+  double largest = 0;
+  for (const auto& c : f.components)
+    if (2 * std::numbers::pi / c.omega < length) largest = std::max(largest, c.amplitude_end);
+  for (const auto& c : f.components)
+    if (2 * std::numbers::pi / c.omega < length && c.amplitude_end >= 0.2 * largest && largest > 0) out.push_back(&c);
+  return out;
 }
 
-SignalGrowth growth_in(const std::vector<EnvelopePoint>& env, double t0, double t1, double t_min, double period,
-                       double confidence, bool* beating = nullptr) {
+// The component that decides: of the significant ones, the fastest-growing (it will take the
+// response over).
+const SinusoidComponent* governing_component(const SinusoidFit& f) {
+  const SinusoidComponent* best = nullptr;
+  for (const auto* c : significant(f))
+    if (!best || c->rate > best->rate) best = c;
+  return best;
+}
+
+SignalGrowth growth_of(const SinusoidFit& f, const SinusoidComponent* c, double confidence) {
   SignalGrowth g;
-  bool beat = false;
-  const auto pts = fit_points(env, t0, t1, t_min, beat);
-  if (beating) *beating = beat;
-  g.fit = fit_growth(pts, confidence);
-  const double s = g.fit.rate;
-  g.per_cycle = std::expm1(s * period);
+  g.components = static_cast<int>(f.components.size());
+  g.explained = f.explained();
+  g.fit.n_points = f.n_samples;
+  g.fit.t_first = f.t0;
+  g.fit.t_last = f.t1;
+  if (!c) {
+    g.fit.std_error = g.fit.hi = INFINITY;
+    g.fit.lo = -INFINITY;
+    g.per_cycle_lo = -1;
+    g.per_cycle_hi = INFINITY;
+    return g;
+  }
+  const double period = 2 * std::numbers::pi / c->omega;
+  const double q = student_t_quantile(confidence, std::max(1, f.dof));
+  g.fit.rate = c->rate;
+  g.fit.std_error = c->rate_se;
+  g.fit.lo = c->rate - q * c->rate_se;
+  g.fit.hi = c->rate + q * c->rate_se;
+  g.fit.amplitude_end = c->amplitude_end;
+  g.per_cycle = std::expm1(c->rate * period);
   g.per_cycle_lo = std::expm1(g.fit.lo * period);
   g.per_cycle_hi = std::expm1(g.fit.hi * period);
-  const double omega = 2 * std::numbers::pi / period;
-  g.damping_ratio = -s / omega;
-  g.log_decrement = -s * period;
-  g.amplitude = g.fit.amplitude_end;
+  g.damping_ratio = -c->rate / c->omega;
+  g.log_decrement = -c->rate * period;
+  g.amplitude = c->amplitude_end;
+  g.amplitude_se = c->amplitude_se;
+  g.frequency = c->omega / (2 * std::numbers::pi);
+  g.frequency_lo = (c->omega - q * c->omega_se) / (2 * std::numbers::pi);
+  g.frequency_hi = (c->omega + q * c->omega_se) / (2 * std::numbers::pi);
   return g;
+}
+
+// Two significant components of close frequency (within 25 %, so the beat lasts more than four
+// of their cycles): the envelope of their sum rises and falls though neither grows.
+bool beats(const SinusoidFit& f) {
+  const auto sig = significant(f);
+  for (std::size_t i = 0; i < sig.size(); ++i)
+    for (std::size_t j = i + 1; j < sig.size(); ++j) {
+      const double d = std::abs(sig[i]->omega - sig[j]->omega), w = std::max(sig[i]->omega, sig[j]->omega);
+      if (d < 0.25 * w) return true;
+    }
+  return false;
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 // End of the start-up transient, from the data: the kick excites higher modes too, and while
@@ -105,78 +128,168 @@ double share_of(const std::vector<std::pair<std::string, double>>& s, const std:
 
 }  // namespace
 
+static Category category_of(const Verdict& v, const ClassifyOptions& opts, bool irregular) {
+  if (irregular) return {"irregular", "irregular multi-mode", "#8c564b"};
+  if (v.cls == "stable") return {"stable", "stable", "#2ca02c"};
+  if (v.cls == "neutral") return {"neutral", "neutral", "#bcbd22"};
+  if (v.cls == "unstable") {
+    const SignalGrowth* g = &v.plunge;
+    for (const auto& m : v.modes)
+      if (m.label == v.governing) g = &m.growth;
+    if (v.bending_torsion && g->per_cycle >= opts.strong_per_cycle)
+      return {"bending_torsion_flutter", "strong bending-torsion flutter", "#d62728"};
+    return {"weakly_unstable", "weakly unstable / transition", "#ff7f0e"};
+  }
+  if (v.cls == "lco") {
+    if (v.chimney) return {"chimney", "chimney: second-bending LCO", "#17becf"};
+    if (v.single_dof) return {"sdof_lco", "single-DOF LCO", "#9467bd"};
+    return {"lco", "limit cycle", "#1f77b4"};
+  }
+  return {"undecided", "undecided", "#9e9e9e"};
+}
+
 Verdict classify(std::span<const double> time, std::span<const double> plunge, std::span<const double> pitch,
                  const ModalEnergies* modal, const ClassifyOptions& opts) {
   DEL_REQUIRE(time.size() == plunge.size() && time.size() == pitch.size(),
               "classify: time, plunge and pitch must have the same length");
   DEL_REQUIRE(opts.window_cycles >= 2, "classify: the window must span at least 2 cycles");
   Verdict v;
+  v.category = {"undecided", "undecided", "#9e9e9e"};
   if (time.size() < 8) {
     v.cls = "undecided";
     v.notes.push_back("fewer than 8 samples: nothing to analyse");
     return v;
   }
+  // The cycle is the response's own: from the spacing of the plunge's extrema first, then from
+  // the frequency of the fitted component that governs (the air changes the frequency).
   v.period = opts.period > 0 ? opts.period : mean_period(time, plunge);
   if (!(v.period > 0)) {
     v.cls = "undecided";
     v.notes.push_back("the plunge has fewer than three extrema: no cycle to measure yet");
     return v;
   }
-  v.frequency = 1 / v.period;
   v.window_end = time.back();
-  const auto env_plunge = envelope(time, plunge), env_pitch = envelope(time, pitch);
+  const auto env_plunge = envelope(time, plunge);
   v.transient_end = transient_end(env_plunge, time.front(), v.window_end, v.period);
-  v.window_start = std::max(v.transient_end, v.window_end - opts.window_cycles * v.period);
-  bool beating = false;
   const double te = v.transient_end;
-  v.plunge = growth_in(env_plunge, v.window_start, v.window_end, te, v.period, opts.confidence, &beating);
-  v.pitch = growth_in(env_pitch, v.window_start, v.window_end, te, v.period, opts.confidence);
-  v.plunge_early = growth_in(env_plunge, te, v.window_start, te, v.period, opts.confidence);
-  if (beating) {
-    v.beating = true;
-    v.notes.push_back("the envelope beats (close modes): growth fitted to the envelope's crests");
+  auto window_start = [&](double period) { return std::max(te, v.window_end - opts.window_cycles * period); };
+  v.window_start = window_start(v.period);
+  SinusoidFit fit = fit_damped_sinusoids(time, plunge, v.window_start, v.window_end, opts.max_modes);
+  if (opts.period <= 0) {
+    if (const auto* c = governing_component(fit)) {
+      const double measured = 2 * std::numbers::pi / c->omega;
+      if (std::abs(measured - v.period) > 0.02 * v.period) {
+        v.period = measured;
+        v.window_start = window_start(v.period);
+        fit = fit_damped_sinusoids(time, plunge, v.window_start, v.window_end, opts.max_modes);
+      }
+    }
+  }
+  // Beating is judged on the whole record after the transient: two close modes whose beat is
+  // longer than the window would otherwise pass for growth or decay of one.
+  const double window_length = v.window_end - v.window_start;
+  if (v.window_start > te + 0.5 * window_length) {
+    SinusoidFit whole = fit_damped_sinusoids(time, plunge, te, v.window_end, opts.max_modes);
+    if (beats(whole) || beats(fit)) {
+      v.beating = true;
+      fit = std::move(whole);
+    }
+  } else {
+    v.beating = beats(fit);
+  }
+  if (v.beating) v.notes.push_back("two close modes beat: each fitted as its own component over the record");
+  const SinusoidComponent* gc = governing_component(fit);
+  v.plunge = growth_of(fit, gc, opts.confidence);
+  const SinusoidFit fit_pitch = fit_damped_sinusoids(time, pitch, fit.t0, v.window_end, opts.max_modes);
+  v.pitch = growth_of(fit_pitch, governing_component(fit_pitch), opts.confidence);
+  if (v.window_start - te >= v.period) {
+    const SinusoidFit early_fit = fit_damped_sinusoids(time, plunge, te, v.window_start, opts.max_modes);
+    v.plunge_early = growth_of(early_fit, governing_component(early_fit), opts.confidence);
+  } else {
+    v.plunge_early = growth_of(SinusoidFit{}, nullptr, opts.confidence);
+  }
+  // Irregular: the fit leaves much of the signal, and what it leaves is smooth (a white remainder
+  // is noise, a correlated one is motion the few damped sinusoids cannot describe).
+  const bool irregular = fit.ok && fit.explained() < opts.irregular_explained && fit.residual_correlation > 0.5;
+  if (irregular) v.notes.push_back("the response is not a few damped sinusoids: irregular multi-mode motion");
+
+  // Pitch against plunge at the governing pole: phase and participation.
+  if (gc) {
+    const std::pair<double, double> pole{gc->rate, gc->omega};
+    const auto ph = amplitudes_at_poles(time, pitch, fit.t0, v.window_end, std::span(&pole, 1));
+    if (std::abs(ph[0]) > 0 && std::abs(gc->phasor) > 0) {
+      double d = std::arg(ph[0]) - std::arg(gc->phasor);
+      while (d <= -std::numbers::pi) d += 2 * std::numbers::pi;
+      while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+      v.pitch_phase_deg = d * 180 / std::numbers::pi;
+      if (opts.reference_length > 0)
+        v.pitch_participation = std::abs(ph[0]) * opts.reference_length / std::abs(gc->phasor);
+    }
   }
 
   std::vector<std::pair<std::string, double>> early;
+  bool energy_coupled = false;
   if (modal && modal->n_modes() > 0) {
     v.dominant = shares(*modal, v.window_start, v.window_end);
     // Before the window, from the end of the first cycle: the mode the kick started.
     early = shares(*modal, time.front() + v.period, v.window_start);
     const double b1 = share_of(v.dominant, "1B"), t1 = share_of(v.dominant, "1T");
-    v.bending_torsion = b1 > opts.coupled_share && t1 > opts.coupled_share;
+    energy_coupled = b1 > opts.coupled_share && t1 > opts.coupled_share;
     v.single_dof = !v.dominant.empty() && v.dominant.front().second > opts.sdof_share;
     while (v.dominant.size() > 1 && v.dominant.back().second < 0.05) v.dominant.pop_back();
   }
+  // Bending-torsion: first torsion shows in the pitch even with a small share of the energy.
+  // Pitch that takes part and is out of step with the plunge (a swept wing's pure bending pitches
+  // in or against phase with it), or a pitch component at the first torsion frequency.
+  const bool phase_coupled = v.pitch_participation >= opts.pitch_participation &&
+                             std::abs(std::sin(v.pitch_phase_deg * std::numbers::pi / 180)) >= opts.phase_sin;
+  bool torsion_in_pitch = false;
+  if (opts.torsion_hz > 0)
+    for (const auto* c : significant(fit_pitch))
+      torsion_in_pitch =
+          torsion_in_pitch || std::abs(c->omega / (2 * std::numbers::pi) - opts.torsion_hz) < 0.15 * opts.torsion_hz;
+  v.bending_torsion = energy_coupled || phase_coupled || torsion_in_pitch;
+  if (phase_coupled) v.notes.push_back("pitch out of step with the plunge: bending-torsion coupling");
+  if (torsion_in_pitch && !energy_coupled) v.notes.push_back("first torsion frequency present in the pitch");
 
   // What decides the class: with modal velocities, each mode that carries energy in the window
   // is a clean single-frequency signal, and the fastest-growing of them governs (it will take the
-  // energy); without them, the tip plunge (whose envelope mixes the modes).
+  // energy); without them, the governing component of the tip plunge.
   const SignalGrowth* g = &v.plunge;
   std::vector<EnvelopePoint> governing_env = env_plunge;
   if (modal && !modal->velocity.empty()) {
     const std::size_t k = modal->n_modes(), n = modal->time.size();
+    double governing_per_cycle = 0;
     for (const auto& [label, share] : v.dominant) {
       const std::size_t j = static_cast<std::size_t>(std::find(modal->labels.begin(), modal->labels.end(), label) -
                                                      modal->labels.begin());
       std::vector<double> eta(n);
       for (std::size_t i = 0; i < n; ++i) eta[i] = modal->velocity[i * k + j];
-      auto env = envelope(modal->time, eta);
-      ModeGrowth mg{label, share, growth_in(env, v.window_start, v.window_end, te, v.period, opts.confidence)};
+      const SinusoidFit mf = fit_damped_sinusoids(modal->time, eta, fit.t0, v.window_end, 2);
+      ModeGrowth mg{label, share, growth_of(mf, governing_component(mf), opts.confidence)};
+      const bool usable = mf.ok && governing_component(mf) != nullptr;
       v.modes.push_back(mg);
-      if (v.governing.empty() || (mg.growth.fit.n_points >= 4 && mg.growth.per_cycle > g->per_cycle)) {
+      if (usable && (v.governing.empty() || mg.growth.per_cycle > governing_per_cycle)) {
         v.governing = label;
-        governing_env = std::move(env);
+        governing_per_cycle = mg.growth.per_cycle;
+        governing_env = envelope(modal->time, eta);
       }
     }
     for (const auto& mg : v.modes)
       if (mg.label == v.governing) g = &mg.growth;
   }
+  if (g->frequency > 0) v.period = 1 / g->frequency;
+  v.frequency = 1 / v.period;
+  v.frequency_lo = g->frequency > 0 ? g->frequency_lo : v.frequency;
+  v.frequency_hi = g->frequency > 0 ? g->frequency_hi : v.frequency;
+  if (opts.torsion_hz > 0) v.torsion_ratio = v.frequency / opts.torsion_hz;
+  if (opts.natural_bending_hz > 0) v.natural_ratio = v.frequency / opts.natural_bending_hz;
 
   const double tol = opts.neutral_per_cycle;
-  if (g->fit.n_points < 4) {
+  if (!(g->fit.std_error < INFINITY)) {
     v.cls = "undecided";
     v.more_cycles = opts.window_cycles;
-    v.notes.push_back("fewer than 4 half-cycles in the window");
+    v.notes.push_back("the window holds no fitted oscillation yet");
   } else {
     // Per-cycle growth is near-linear in s here; its standard error maps through the slope.
     const double se = g->fit.std_error * v.period * (1 + g->per_cycle);
@@ -195,13 +308,13 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
       v.confidence =
           se > 0 ? std::max({normal_cdf(std::abs(g->per_cycle) / se), normal_cdf((tol - std::abs(g->per_cycle)) / se)})
                  : 0.0;
-      // The interval of a regression slope over n equally spaced points shrinks like n^{-3/2}:
-      // find the window that brings it below what decides (exclude zero, or fit in the band).
+      // The standard error of a rate fitted over a window of n cycles shrinks like n^{-3/2}:
+      // find the window that brings the interval below what decides (exclude zero, or fit in
+      // the band).
       const double need = std::max(std::abs(g->per_cycle), tol - std::abs(g->per_cycle));
-      const double n = g->fit.n_points;
-      const double n_needed = need > 0 ? n * std::pow(hw / need, 2.0 / 3.0) : INFINITY;
-      const double points_per_cycle = n / std::max(1e-300, (g->fit.t_last - g->fit.t_first) / v.period);
-      v.more_cycles = std::max(1.0, (n_needed - n) / points_per_cycle);
+      const double cycles = std::max(1e-300, (v.window_end - fit.t0) / v.period);
+      const double cycles_needed = need > 0 ? cycles * std::pow(hw / need, 2.0 / 3.0) : INFINITY;
+      v.more_cycles = std::max(1.0, cycles_needed - cycles);
     }
   }
 
@@ -209,13 +322,18 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
   // before the window, or the energy moved to another mode.
   if (v.cls == "neutral") {
     // The amplitude changed if, after the first cycle, it strayed from its final value by more
-    // than 10 %. (From the first cycle, not from the transient's end: a fast approach to a
-    // limit cycle from above is itself a jump of the swing ratio.)
+    // than 10 % (half-swings smoothed by a running median of five, so noise on single crests
+    // does not count). From the first cycle, not from the transient's end: a fast approach to
+    // a limit cycle from above is itself a jump of the swing ratio.
     const double t_from = time.front() + v.period;
     double stray = 0;
-    for (const auto& p : governing_env)
-      if (p.time >= t_from && p.time < v.window_start && g->amplitude > 0)
-        stray = std::max(stray, std::abs(std::log(p.amplitude / g->amplitude)));
+    for (std::size_t i = 2; i + 2 < governing_env.size(); ++i) {
+      const auto& p = governing_env[i];
+      if (p.time < t_from || p.time >= v.window_start || !(g->amplitude > 0)) continue;
+      std::vector<double> near;
+      for (std::size_t j = i - 2; j <= i + 2; ++j) near.push_back(governing_env[j].amplitude);
+      stray = std::max(stray, std::abs(std::log(median_of(near) / g->amplitude)));
+    }
     const bool amplitude_changed = stray > std::log(1.1);
     const bool mode_changed = !early.empty() && !v.dominant.empty() && early.front().first != v.dominant.front().first;
     if (amplitude_changed || mode_changed) {
@@ -228,29 +346,57 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
   v.chimney = second_bending_holds && share_of(early, "1B") > share_of(v.dominant, "1B") &&
               (v.cls == "neutral" || v.cls == "lco");
   if (v.chimney) v.notes.push_back("second-bending steady state after the first-bending kick decayed");
+  v.decided = v.cls != "undecided" && v.confidence >= opts.confidence;
+  v.category = category_of(v, opts, irregular);
   return v;
 }
 
 nlohmann::json to_json(const Verdict& v, const ClassifyOptions& opts) {
-  auto growth = [](const SignalGrowth& g) {
-    return nlohmann::json{
-        {"growth_rate_per_s", g.fit.rate},  {"growth_rate_interval_per_s", {g.fit.lo, g.fit.hi}},
-        {"growth_per_cycle", g.per_cycle},  {"growth_per_cycle_interval", {g.per_cycle_lo, g.per_cycle_hi}},
-        {"damping_ratio", g.damping_ratio}, {"log_decrement", g.log_decrement},
-        {"amplitude", g.amplitude},         {"half_cycles", g.fit.n_points}};
+  // JSON has no infinity: an interval without a fit comes out as null.
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  auto growth = [&](const SignalGrowth& g) {
+    return nlohmann::json{{"growth_rate_per_s", num(g.fit.rate)},
+                          {"growth_rate_interval_per_s", {num(g.fit.lo), num(g.fit.hi)}},
+                          {"growth_rate_std_error_per_s", num(g.fit.std_error)},
+                          {"growth_per_cycle", num(g.per_cycle)},
+                          {"growth_per_cycle_interval", {num(g.per_cycle_lo), num(g.per_cycle_hi)}},
+                          {"damping_ratio", num(g.damping_ratio)},
+                          {"log_decrement", num(g.log_decrement)},
+                          {"amplitude", num(g.amplitude)},
+                          {"amplitude_std_error", num(g.amplitude_se)},
+                          {"frequency_hz", num(g.frequency)},
+                          {"frequency_interval_hz", {num(g.frequency_lo), num(g.frequency_hi)}},
+                          {"components", g.components},
+                          {"explained_variance", num(g.explained)},
+                          {"samples", g.fit.n_points}};
   };
   nlohmann::json j;
   j["class"] = v.cls;
+  j["decided"] = v.decided;
+  j["category"] = {{"name", v.category.name}, {"label", v.category.label}, {"colour", v.category.colour}};
   j["confidence"] = v.confidence;
   j["confidence_level_of_intervals"] = opts.confidence;
   j["frequency_hz"] = v.frequency;
+  j["frequency_interval_hz"] = {num(v.frequency_lo), num(v.frequency_hi)};
   j["period_s"] = v.period;
+  j["natural_first_bending_hz"] = opts.natural_bending_hz > 0 ? nlohmann::json(opts.natural_bending_hz) : nullptr;
+  j["first_torsion_hz"] = opts.torsion_hz > 0 ? nlohmann::json(opts.torsion_hz) : nullptr;
+  j["frequency_ratio_to_first_torsion"] = v.torsion_ratio > 0 ? nlohmann::json(v.torsion_ratio) : nullptr;
+  j["frequency_ratio_to_natural_first_bending"] = v.natural_ratio > 0 ? nlohmann::json(v.natural_ratio) : nullptr;
+  j["pitch_phase_deg"] = v.pitch_phase_deg;
+  j["pitch_participation"] = opts.reference_length > 0 ? nlohmann::json(v.pitch_participation) : nullptr;
   j["window_s"] = {v.window_start, v.window_end};
   j["transient_end_s"] = v.transient_end;
   j["thresholds"] = {{"window_cycles", opts.window_cycles},
                      {"neutral_per_cycle", opts.neutral_per_cycle},
                      {"coupled_share", opts.coupled_share},
-                     {"sdof_share", opts.sdof_share}};
+                     {"sdof_share", opts.sdof_share},
+                     {"max_modes", opts.max_modes},
+                     {"strong_per_cycle", opts.strong_per_cycle},
+                     {"pitch_participation", opts.pitch_participation},
+                     {"phase_sin", opts.phase_sin},
+                     {"irregular_explained", opts.irregular_explained},
+                     {"reference_length_m", opts.reference_length}};
   j["plunge_m"] = growth(v.plunge);
   j["pitch_rad"] = growth(v.pitch);
   j["plunge_before_window_m"] = growth(v.plunge_early);
@@ -259,7 +405,7 @@ nlohmann::json to_json(const Verdict& v, const ClassifyOptions& opts) {
     modes.push_back({{"mode", m.label}, {"energy_share", m.share}, {"velocity", growth(m.growth)}});
   j["modes"] = modes;
   j["governing"] = v.governing.empty() ? std::string("tip_plunge") : "mode " + v.governing;
-  if (v.cls == "undecided") j["more_cycles_to_decide"] = v.more_cycles;
+  if (v.cls == "undecided") j["more_cycles_to_decide"] = num(v.more_cycles);
   nlohmann::json dom = nlohmann::json::array();
   for (const auto& [label, share] : v.dominant) dom.push_back({{"mode", label}, {"energy_share", share}});
   j["dominant_modes"] = dom;
@@ -268,7 +414,6 @@ nlohmann::json to_json(const Verdict& v, const ClassifyOptions& opts) {
                 {"single_dof", v.single_dof},
                 {"beating", v.beating}};
   j["notes"] = v.notes;
-  // JSON has no infinity: intervals without enough points come out as null.
   return j;
 }
 

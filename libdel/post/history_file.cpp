@@ -88,6 +88,7 @@ ModalEnergies read_modal_energies(const io::InputFile& f) {
   h5::Dims d;
   m.energy = f.root().read<double>("kinetic_energy", {m.time.size(), m.labels.size()}, &d);
   m.velocity = f.root().read<double>("modal_velocity", {m.time.size(), m.labels.size()});
+  if (f.root().has("frequency_hz")) m.frequency_hz = f.root().read<double>("frequency_hz", {m.labels.size()});
   return m;
 }
 

@@ -97,7 +97,13 @@ Verdict run_classify(const ClassifyRunOptions& o, const io::Provenance& prov, co
                                                           : col == &plunge ? "tip_plunge"
                                                                            : "tip_pitch"));
   ClassifyOptions co = o.classify;
-  if (co.period <= 0 && h.first_bending_hz > 0) co.period = 1.0 / h.first_bending_hz;
+  // The natural frequencies and the chord are known from the run: for the frequency ratios and
+  // the pitch's participation. The cycle itself is measured from the response.
+  if (co.natural_bending_hz <= 0) co.natural_bending_hz = h.first_bending_hz;
+  if (co.reference_length <= 0) co.reference_length = h.root_chord;
+  if (modal && co.torsion_hz <= 0)
+    for (std::size_t j = 0; j < modal->labels.size() && j < modal->frequency_hz.size(); ++j)
+      if (modal->labels[j] == "1T") co.torsion_hz = modal->frequency_hz[j];
   const double span = t.empty() ? 0.0 : t.back() - t.front();
   const double cycle = co.period > 0 ? co.period : mean_period(t, plunge);
   DEL_REQUIRE(cycle > 0 && span >= cycle, o.history
@@ -119,9 +125,10 @@ Verdict run_classify(const ClassifyRunOptions& o, const io::Provenance& prov, co
     if (m.label == v.governing) g = &m.growth;
   const std::string what = v.governing.empty() ? std::string("plunge") : "mode " + v.governing;
   char line[320];
-  std::snprintf(line, sizeof line, "%s: %s (confidence %.2f), %.3f Hz, %s growth %+.4f per cycle [%+.4f, %+.4f]",
-                o.history.c_str(), v.cls.c_str(), v.confidence, v.frequency, what.c_str(), g->per_cycle,
-                g->per_cycle_lo, g->per_cycle_hi);
+  std::snprintf(line, sizeof line,
+                "%s: %s [%s] (confidence %.2f), %.3f Hz [%.3f, %.3f], %s growth %+.4f per cycle [%+.4f, %+.4f]",
+                o.history.c_str(), v.cls.c_str(), v.category.label.c_str(), v.confidence, v.frequency, v.frequency_lo,
+                v.frequency_hi, what.c_str(), g->per_cycle, g->per_cycle_lo, g->per_cycle_hi);
   log.result(line);
   return v;
 }

@@ -86,7 +86,12 @@ BOOST_AUTO_TEST_CASE(modal_ke_and_classify_end_to_end) {
   BOOST_TEST(j["governing"] == "mode 1T");
   // The tip plunge (here only the first mode's motion) decays at s = -0.05 1/s exactly.
   BOOST_TEST(j["plunge_m"]["growth_rate_per_s"].get<double>() == -0.05, boost::test_tools::tolerance(1e-6));
-  BOOST_TEST(j["frequency_hz"].get<double>() == 2.0, boost::test_tools::tolerance(1e-9));
+  // The verdict's frequency is measured from what governs (1T's modal velocity, 7 Hz); the tip
+  // plunge's own component is at 2 Hz; the first torsion frequency comes from modal-ke.h5.
+  BOOST_TEST(j["frequency_hz"].get<double>() == 7.0, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(j["plunge_m"]["frequency_hz"].get<double>() == 2.0, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(j["first_torsion_hz"].get<double>() == 7.0);
+  BOOST_TEST(j["frequency_ratio_to_first_torsion"].get<double>() == 1.0, boost::test_tools::tolerance(1e-6));
   BOOST_TEST(j["schema"] == "del.verdict/1");
   // From the tip response alone the same run is stable.
   BOOST_REQUIRE(
