@@ -5,6 +5,11 @@
 
 Mach number and density come from the run's history.h5 (its resolved configuration, keys
 `mach` and `density`), or else from a folder name of the form M0.93-rho0.080.
+
+The first columns are the headline figures (class, category and its colour, measured frequency
+with its interval, the governing growth per cycle with its interval); then every number of every
+verdict, flattened: nested keys joined by '.', two-element intervals as '.lo' and '.hi', modes as
+'modes.<label>.<key>' (docs/verdict.md names each).
 """
 import argparse
 import csv
@@ -16,9 +21,41 @@ import tomllib
 
 import h5py
 
-FIELDS = ["mach", "density", "class", "confidence", "frequency_hz", "growth_per_cycle",
+FIELDS = ["mach", "density", "class", "category", "colour", "decided", "confidence", "frequency_hz",
+          "frequency_lo_hz", "frequency_hi_hz", "governing", "growth_per_cycle", "growth_per_cycle_lo",
+          "growth_per_cycle_hi", "growth_rate_per_s", "growth_rate_lo_per_s", "growth_rate_hi_per_s",
           "damping_ratio", "amplitude_m", "dominant_mode", "bending_torsion", "chimney",
-          "single_dof", "more_cycles_to_decide", "verdict"]
+          "single_dof", "beating", "more_cycles_to_decide", "verdict"]
+SKIP = {"schema", "producer", "command_line", "created", "history", "modal_ke", "notes"}
+
+
+def flatten(v, prefix=""):
+    """Every number, string and bool of a verdict as {dotted.key: value}."""
+    out = {}
+    if isinstance(v, dict):
+        for k, x in v.items():
+            if not prefix and k in SKIP:
+                continue
+            out.update(flatten(x, f"{prefix}{k}."))
+    elif isinstance(v, list):
+        if len(v) == 2 and all(x is None or isinstance(x, (int, float)) for x in v):
+            out[prefix + "lo"], out[prefix + "hi"] = ("" if x is None else x for x in v)
+        else:
+            for i, x in enumerate(v):
+                key = x.get("mode", str(i)) if isinstance(x, dict) else str(i)
+                out.update(flatten(x, f"{prefix}{key}."))
+    else:
+        out[prefix.rstrip(".")] = "" if v is None else v
+    return out
+
+
+def governing_growth(v):
+    """The growth that decided: the governing mode's modal velocity, else the tip plunge."""
+    gov = v.get("governing", "tip_plunge")
+    for m in v.get("modes", []):
+        if gov == "mode " + m["mode"]:
+            return m["velocity"]
+    return v["plunge_m"]
 
 
 def conditions(verdict_path, v):
@@ -51,15 +88,29 @@ def main():
             sys.exit(f"collect_verdicts: {p}: not a del.verdict/1 file")
         mach, rho = conditions(p, v)
         dom = v.get("dominant_modes") or [{}]
-        rows.append({"mach": mach, "density": rho, "class": v["class"], "confidence": v["confidence"],
-                     "frequency_hz": v["frequency_hz"], "growth_per_cycle": v["plunge_m"]["growth_per_cycle"],
-                     "damping_ratio": v["plunge_m"]["damping_ratio"], "amplitude_m": v["plunge_m"]["amplitude"],
-                     "dominant_mode": dom[0].get("mode", ""), **{k: v["flags"][k] for k in ("bending_torsion", "chimney", "single_dof")},
-                     "more_cycles_to_decide": v.get("more_cycles_to_decide", ""), "verdict": p})
+        g = governing_growth(v)
+        cat = v.get("category", {"name": v["class"], "colour": ""})
+        fi = v.get("frequency_interval_hz", [None, None])
+        gi, ri = g["growth_per_cycle_interval"], g["growth_rate_interval_per_s"]
+        blank = lambda x: "" if x is None else x
+        row = {"mach": mach, "density": rho, "class": v["class"], "category": cat["name"], "colour": cat["colour"],
+               "decided": v.get("decided", ""), "confidence": v["confidence"], "frequency_hz": v["frequency_hz"],
+               "frequency_lo_hz": blank(fi[0]), "frequency_hi_hz": blank(fi[1]), "governing": v.get("governing", ""),
+               "growth_per_cycle": blank(g["growth_per_cycle"]), "growth_per_cycle_lo": blank(gi[0]),
+               "growth_per_cycle_hi": blank(gi[1]), "growth_rate_per_s": blank(g["growth_rate_per_s"]),
+               "growth_rate_lo_per_s": blank(ri[0]), "growth_rate_hi_per_s": blank(ri[1]),
+               "damping_ratio": blank(g["damping_ratio"]), "amplitude_m": blank(v["plunge_m"]["amplitude"]),
+               "dominant_mode": dom[0].get("mode", ""),
+               **{k: v["flags"].get(k, "") for k in ("bending_torsion", "chimney", "single_dof", "beating")},
+               "more_cycles_to_decide": blank(v.get("more_cycles_to_decide", "")), "verdict": p}
+        for k, x in flatten(v).items():
+            row.setdefault(k, x)
+        rows.append(row)
     rows.sort(key=lambda r: (r["mach"], r["density"]))
+    extra = sorted({k for r in rows for k in r} - set(FIELDS))
     tmp = a.output + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, FIELDS)
+        w = csv.DictWriter(f, FIELDS + extra, restval="")
         w.writeheader()
         w.writerows(rows)
     os.replace(tmp, a.output)

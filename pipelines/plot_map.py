@@ -1,8 +1,16 @@
 #!/usr/bin/python3
-"""Stability map of a test matrix: Mach number against density, each run coloured by its class,
-with the neutral boundary drawn where neighbouring runs change from stable to unstable.
+"""Stability map of a test matrix in the published style: Mach number against density, each run
+coloured by its category (docs/verdict.md: stable green, weakly unstable orange, strong
+bending-torsion flutter red, chimney cyan, limit cycle, single-DOF LCO, irregular), and the
+neutral boundary where the interpolated growth per cycle crosses zero (not only where the classes
+change), with the band where its interval does.
 
     plot_map.py verdicts.csv -o map.png
+
+For each Mach number the boundary density is the linear interpolation of the governing growth per
+cycle between the two neighbouring densities whose growths have opposite signs; the band is the
+same interpolation of the interval's ends. With three or more Mach numbers the boundary points are
+joined into a line.
 """
 import argparse
 import csv
@@ -10,44 +18,101 @@ import csv
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-import matplotlib.tri as mtri
 import numpy as np
 
-COLOURS = {"stable": "tab:green", "neutral": "tab:olive", "lco": "tab:orange",
-           "unstable": "tab:red", "undecided": "0.6"}
-# Indicator whose zero level is the neutral boundary: decaying below, growing above.
-LEVEL = {"stable": -1.0, "neutral": 0.0, "lco": 0.0, "unstable": 1.0}
+# Category -> (label, colour); also used for verdicts written before categories existed.
+CATEGORIES = {
+    "stable": ("stable", "#2ca02c"),
+    "weakly_unstable": ("weakly unstable / transition", "#ff7f0e"),
+    "bending_torsion_flutter": ("strong bending-torsion flutter", "#d62728"),
+    "chimney": ("chimney: second-bending LCO", "#17becf"),
+    "lco": ("limit cycle", "#1f77b4"),
+    "sdof_lco": ("single-DOF LCO", "#9467bd"),
+    "irregular": ("irregular multi-mode", "#8c564b"),
+    "neutral": ("neutral", "#bcbd22"),
+    "undecided": ("undecided", "#9e9e9e"),
+}
+FROM_CLASS = {"stable": "stable", "unstable": "weakly_unstable", "lco": "lco", "neutral": "neutral",
+              "undecided": "undecided"}
+
+
+def number(x):
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        return None
+
+
+def crossing(d0, g0, d1, g1):
+    """Density where the line through (d0, g0), (d1, g1) is zero, or None when no sign change."""
+    if g0 is None or g1 is None or g0 * g1 > 0 or g0 == g1:
+        return None
+    return d0 + (d1 - d0) * (0 - g0) / (g1 - g0)
+
+
+def boundary(rows):
+    """Per Mach number: (mach, density at g = 0, band low, band high) from the growth rates."""
+    out = []
+    for mach in sorted({r["mach"] for r in rows}):
+        pts = sorted((r["density"], r["g"], r["g_lo"], r["g_hi"]) for r in rows
+                     if r["mach"] == mach and r["g"] is not None)
+        for (d0, g0, l0, h0), (d1, g1, l1, h1) in zip(pts, pts[1:]):
+            rho = crossing(d0, g0, d1, g1)
+            if rho is None:
+                continue
+            # The interval's ends cross zero elsewhere: the upper end (growth more likely) first.
+            a = crossing(d0, h0, d1, h1) if h0 is not None and h1 is not None else None
+            b = crossing(d0, l0, d1, l1) if l0 is not None and l1 is not None else None
+            lo, hi = sorted([a if a is not None else d0, b if b is not None else d1])
+            out.append((mach, rho, lo, hi))
+    return out
+
+
+def read(path):
+    rows = []
+    for r in csv.DictReader(open(path)):
+        cat = r.get("category") or FROM_CLASS.get(r["class"], "undecided")
+        rows.append({"mach": float(r["mach"]), "density": float(r["density"]), "category": cat,
+                     "g": number(r.get("growth_per_cycle")), "g_lo": number(r.get("growth_per_cycle_lo")),
+                     "g_hi": number(r.get("growth_per_cycle_hi"))})
+    return rows
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("csv")
     ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--title", default="")
     a = ap.parse_args()
-    rows = list(csv.DictReader(open(a.csv)))
-    m = np.array([float(r["mach"]) for r in rows])
-    d = np.array([float(r["density"]) for r in rows])
-    cls = [r["class"] for r in rows]
+    rows = read(a.csv)
     fig, ax = plt.subplots(figsize=(8, 6))
-    for c, col in COLOURS.items():
-        sel = [i for i, x in enumerate(cls) if x == c]
+    for cat, (label, colour) in CATEGORIES.items():
+        sel = [r for r in rows if r["category"] == cat]
         if sel:
-            ax.scatter(m[sel], d[sel], c=col, s=60, label=c, edgecolors="k", linewidths=0.5, zorder=3)
-    decided = [i for i, c in enumerate(cls) if c in LEVEL]
-    if len(decided) >= 3 and len(set(m[decided])) > 1 and len(set(d[decided])) > 1:
-        try:
-            tri = mtri.Triangulation(m[decided], d[decided])
-            z = np.array([LEVEL[cls[i]] for i in decided])
-            if z.min() < 0 < z.max():
-                ax.tricontour(tri, z, levels=[0.0], colors="k", linewidths=1.5)
-        except (RuntimeError, ValueError):
-            pass  # collinear points: no boundary to draw
+            ax.scatter([r["mach"] for r in sel], [r["density"] for r in sel], c=colour, s=80, label=label,
+                       edgecolors="k", linewidths=0.5, zorder=3)
+    b = boundary(rows)
+    if b:
+        m = np.array([x[0] for x in b])
+        rho = np.array([x[1] for x in b])
+        lo = np.array([x[2] for x in b])
+        hi = np.array([x[3] for x in b])
+        ax.errorbar(m, rho, yerr=[rho - lo, hi - rho], fmt="D", color="k", ms=5, capsize=4, zorder=4,
+                    label="neutral density (growth = 0) and interval")
+        if len(set(m)) >= 2:
+            order = np.argsort(m)
+            ax.plot(m[order], rho[order], "k-", lw=1.5, zorder=2)
+            ax.fill_between(m[order], lo[order], hi[order], color="k", alpha=0.1, zorder=1)
     ax.set_xlabel("Mach number")
     ax.set_ylabel("free-stream density (kg/m³)")
+    if a.title:
+        ax.set_title(a.title)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(a.output, dpi=110)
+    for mach, r, l, h in b:
+        print(f"plot_map: Mach {mach:g}: neutral density {r:.4g} kg/m^3 (interval {l:.4g} to {h:.4g})")
 
 
 if __name__ == "__main__":

@@ -33,7 +33,7 @@ function(del_add_test name)
 endfunction()
 
 # support first: what every test links (tests/support/CMakeLists.txt).
-foreach(dir support advfront corotational coupled coupling delrun docs flowrun fluid geometry import io motion parallel_mpi
+foreach(dir support advfront campaign corotational coupled coupling delrun docs flowrun fluid geometry import io motion parallel_mpi
             partition post structure wing)
   add_subdirectory(${dir})
 endforeach()

@@ -198,6 +198,16 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
     v.beating = beats(fit);
   }
   if (v.beating) v.notes.push_back("two close modes beat: each fitted as its own component over the record");
+  // A response that decayed into the noise leaves a last window of mostly noise: then the whole
+  // record after the transient decides, where the decay itself is.
+  if (!v.beating && v.window_start > te && (!governing_component(fit) || fit.explained() < 0.5)) {
+    SinusoidFit whole = fit_damped_sinusoids(time, plunge, te, v.window_end, opts.max_modes);
+    if (governing_component(whole) && whole.explained() > fit.explained()) {
+      fit = std::move(whole);
+      v.window_start = te;
+      v.notes.push_back("the last window is mostly noise: the record after the transient was fitted");
+    }
+  }
   const SinusoidComponent* gc = governing_component(fit);
   v.plunge = growth_of(fit, gc, opts.confidence);
   const SinusoidFit fit_pitch = fit_damped_sinusoids(time, pitch, fit.t0, v.window_end, opts.max_modes);

@@ -1,11 +1,15 @@
 // synthetic_run: writes the files of a made-up run with a known answer, through the project's own
 // writers, so modal-ke, classify and the plots can be shown and tested without a solver run.
 //   synthetic_run <stable|neutral|lco|unstable|chimney> <mach> <density> <folder>
+//   synthetic_run growth:<rate 1/s>[:<noise>] <mach> <density> <folder>
+// (growth: first bending alone at e^{rate t}, white noise of <noise> times the starting amplitude
+// on the tip plunge, fixed seed: the response model of the boundary-search test)
 // The "wing" has three plate freedoms with mass diag(2, 1, 1) and M-orthonormal modes 1B, 1T, 2B.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "libdel/io/history_writer.hpp"
@@ -16,12 +20,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: synthetic_run <stable|neutral|lco|unstable|chimney> <mach> <density> <folder>\n");
     return 2;
   }
-  const std::string kind = argv[1], dir = argv[4];
+  const std::string kind_arg = argv[1], dir = argv[4];
+  std::string kind = kind_arg;
+  double growth_rate = 0, noise = 0;
+  if (kind.rfind("growth:", 0) == 0) {
+    const std::string rest = kind.substr(7);
+    const auto colon = rest.find(':');
+    growth_rate = std::stod(rest.substr(0, colon));
+    if (colon != std::string::npos) noise = std::stod(rest.substr(colon + 1));
+    kind = "growth";
+  }
   const double mach = std::stod(argv[2]), rho = std::stod(argv[3]);
   std::filesystem::create_directories(dir);
   const std::string config =
       "mach = " + std::to_string(mach) + "\ndensity = " + std::to_string(rho) + "\nkind = \"" + kind + "\"\n";
-  const del::io::Provenance prov{"synthetic_run", "synthetic_run " + kind, config};
+  const del::io::Provenance prov{"synthetic_run", "synthetic_run " + kind_arg, config};
   {
     del::io::OutputFile w(dir + "/wing.h5", del::io::schema::wing, prov);
     w.commit();
@@ -61,6 +74,7 @@ int main(int argc, char** argv) {
     const double a0 = 1e-3;
     if (kind == "stable") return k == 0 ? a0 * std::exp(-0.25 * t) : k == 1 ? 0.3 * a0 * std::exp(-0.5 * t) : 0.0;
     if (kind == "neutral") return k == 0 ? a0 : 0.0;
+    if (kind == "growth") return k == 0 ? a0 * std::exp(growth_rate * t) : 0.0;
     if (kind == "unstable") return k == 0 ? 1e-4 * std::exp(0.2 * t) : k == 1 ? 5e-5 * std::exp(0.2 * t) : 0.0;
     if (kind == "lco") {
       const double ainf = 4e-3, s = 0.6;
@@ -71,8 +85,10 @@ int main(int argc, char** argv) {
   };
   del::io::HistoryLayout layout{{"time", "tip_plunge", "tip_pitch", "kinetic_energy"}, 3, 1, 1.0, f[0]};
   del::io::HistoryWriter h(dir + "/history.h5", layout, prov, {{"wing", &wing}});
-  const double dt = 0.005;
-  for (int n = 0; n * dt <= 30.0; ++n) {
+  const double dt = 0.005, duration = kind == "growth" ? 8.0 : 30.0;
+  std::mt19937 gen(12345);
+  std::normal_distribution<double> white(0.0, 1.0);
+  for (int n = 0; n * dt <= duration; ++n) {
     const double t = n * dt;
     double q[3] = {0, 0, 0}, v[3] = {0, 0, 0}, eta[3], etad[3];
     for (int k = 0; k < 3; ++k) {
@@ -83,7 +99,8 @@ int main(int argc, char** argv) {
     }
     double ke = 0;
     for (int i = 0; i < 3; ++i) ke += 0.5 * m[i] * v[i] * v[i];
-    h.add_series(std::vector<double>{t, eta[0] + eta[1] + eta[2], 0.2 * eta[1], ke});
+    const double plunge = eta[0] + eta[1] + eta[2] + (noise > 0 ? noise * 1e-3 * white(gen) : 0.0);
+    h.add_series(std::vector<double>{t, plunge, 0.2 * eta[1], ke});
     if (n % 2 == 0) h.add_state(t, std::vector<double>(q, q + 3), std::vector<double>(v, v + 3));
   }
   return 0;

@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+"""Finds the neutral density (growth rate zero) at each Mach number by running points one at a
+time: the two ends of the bracket, then the density where the growth per cycle interpolates to
+zero, a point just across that estimate so the bracket closes on it, and bisection whenever two
+steps in a row failed to halve the bracket. Stops when the bracket is no wider than --tol.
+
+    boundary_search.py --mach 0.93 --rho-lo 0.02 --rho-hi 0.25 --tol 0.005 --case out/fx35-tdt-tiny \\
+        --runner "make -f Makefile.runs boundary-point"
+    boundary_search.py --mach 0.90 0.93 0.96 ...    one search per Mach number (the matrix form)
+
+Each point is run as `<runner> MACH=<m> RHO=<rho>`; its verdict is read from
+<case>/M<m>-rho<rho>/verdict.json (docs/verdict.md): the governing growth per cycle and its
+interval. A point that has its verdict.json already is read, not run again: an interrupted search
+resumes by running the same command (a point stopped half-way is resumed by its make rule). Writes <case>/boundary-M<m>.json (every point, the bracket,
+the neutral density and its uncertainty) and prints one summary line per Mach number.
+
+The uncertainty combines the final bracket (half its width) and the band where the interval's
+ends of the growth interpolate to zero between the bracket's ends. Exit 0 when every search met
+the tolerance, 1 when one had no sign change in [rho-lo, rho-hi] or ran out of runs, 2 on bad
+arguments.
+"""
+import argparse
+import json
+import os
+import shlex
+import subprocess
+import sys
+
+
+def rho_text(rho):
+    return f"{rho:.5g}"
+
+
+class Search:
+    def __init__(self, mach, case, runner, log):
+        self.mach, self.case, self.runner, self.log = mach, case, runner, log
+        self.points = {}  # rho text -> record
+        self.runs = 0
+
+    def folder(self, rho):
+        return os.path.join(self.case, f"M{self.mach}-rho{rho_text(rho)}")
+
+    def evaluate(self, rho):
+        key = rho_text(rho)
+        if key in self.points:
+            return self.points[key]
+        verdict = os.path.join(self.folder(rho), "verdict.json")
+        reused = os.path.exists(verdict)
+        cmd = shlex.split(self.runner) + [f"MACH={self.mach}", f"RHO={key}"]
+        rc = 0
+        if not reused:  # a point with a verdict is finished: read, not run again
+            self.runs += 1
+            self.log(f"boundary: Mach {self.mach}: run {self.runs} at density {key}: {' '.join(cmd)}")
+            rc = subprocess.call(cmd)
+        if not os.path.exists(verdict):
+            sys.exit(f"boundary_search: {' '.join(cmd)} exited {rc} and wrote no {verdict}")
+        v = json.load(open(verdict))
+        g = v["plunge_m"]
+        for m in v.get("modes", []):
+            if v.get("governing") == "mode " + m["mode"]:
+                g = m["velocity"]
+        lo, hi = g["growth_per_cycle_interval"]
+        rec = {"density": float(key), "class": v["class"], "category": v.get("category", {}).get("name", ""),
+               "growth_per_cycle": g["growth_per_cycle"], "interval": [lo, hi], "reused": reused,
+               "frequency_hz": v.get("frequency_hz"), "verdict": verdict}
+        if rec["growth_per_cycle"] is None:
+            sys.exit(f"boundary_search: {verdict}: no growth rate (class {v['class']}); run more cycles")
+        self.points[key] = rec
+        self.log(f"boundary: Mach {self.mach}: density {key}: {v['class']}, growth per cycle "
+                 f"{rec['growth_per_cycle']:+.4f} [{_f(lo)}, {_f(hi)}]")
+        return rec
+
+
+def _f(x):
+    return "?" if x is None else f"{x:+.4f}"
+
+
+def zero(a, ga, b, gb):
+    """Density where the line through (a, ga), (b, gb) is zero."""
+    return a + (b - a) * (-ga) / (gb - ga)
+
+
+def search(mach, a, b, tol, max_runs, case, runner, log):
+    s = Search(mach, case, runner, log)
+    pa, pb = s.evaluate(a), s.evaluate(b)
+    ga, gb = pa["growth_per_cycle"], pb["growth_per_cycle"]
+    result = {"mach": float(mach), "tolerance": tol, "points": None}
+    if ga * gb > 0:
+        result.update(ok=False, reason=f"no sign change of the growth rate in [{a}, {b}] "
+                                       f"(growth per cycle {ga:+.4f} and {gb:+.4f}): widen the range")
+    else:
+        poor = 0
+        while b - a > tol and s.runs < max_runs:
+            w = b - a
+            r = zero(a, ga, b, gb)
+            if poor >= 2:
+                p, poor = 0.5 * (a + b), 0  # two steps that did not halve the bracket: bisect
+            else:
+                # Close to one end already: a point just across the estimate, on the far side of
+                # that end, closes the bracket around the zero in one run.
+                near = a if r - a < b - r else b
+                p = r + (0.45 * tol if near == a else -0.45 * tol) if abs(r - near) < 0.45 * tol else r
+            p = min(max(p, a + 0.02 * w), b - 0.02 * w)
+            pr = s.evaluate(p)
+            gp = pr["growth_per_cycle"]
+            if gp == 0:
+                a = b = p
+                ga = gb = 0.0
+                break
+            if (gp < 0) == (ga < 0):
+                a, ga = p, gp
+            else:
+                b, gb = p, gp
+            poor = poor + 1 if (b - a) > 0.5 * w else 0
+        rho = a if a == b else zero(a, ga, b, gb)
+        # The band where the interval's ends interpolate to zero (each end of the growth
+        # interval at the bracket's ends).
+        la, ha = s.points[rho_text(a)]["interval"]
+        lb, hb = s.points[rho_text(b)]["interval"]
+        band = []
+        for x, y in ((ha, hb), (la, lb)):
+            if x is not None and y is not None and x != y and x * y <= 0:
+                band.append(zero(a, x, b, y))
+        half_band = 0.5 * (max(band) - min(band)) if len(band) == 2 else 0.0
+        uncertainty = max(0.5 * (b - a), half_band)
+        result.update(ok=(b - a) <= tol, neutral_density=rho, uncertainty=uncertainty, bracket=[a, b],
+                      reason="" if (b - a) <= tol else f"stopped after {s.runs} runs (--max-runs)")
+    result["runs"] = s.runs
+    result["points"] = sorted(s.points.values(), key=lambda p: p["density"])
+    return result
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--mach", nargs="+", required=True, help="Mach number(s), as the run folders name them")
+    ap.add_argument("--rho-lo", type=float, required=True, help="lower end of the density range, kg/m^3")
+    ap.add_argument("--rho-hi", type=float, required=True, help="upper end, kg/m^3")
+    ap.add_argument("--tol", type=float, default=0.005, help="width of the final bracket, kg/m^3")
+    ap.add_argument("--max-runs", type=int, default=12, help="new runs per Mach number at most")
+    ap.add_argument("--case", required=True, help="folder of the run folders")
+    ap.add_argument("--runner", required=True, help="command that runs one point given MACH=<m> RHO=<rho>")
+    ap.add_argument("-q", "--quiet", action="store_true")
+    a = ap.parse_args()
+    if not (0 < a.rho_lo < a.rho_hi) or a.tol <= 0 or a.max_runs < 1:
+        ap.error("need 0 < --rho-lo < --rho-hi, --tol > 0 and --max-runs >= 1")
+    log = (lambda m: None) if a.quiet else (lambda m: print(m, flush=True))
+    os.makedirs(a.case, exist_ok=True)
+    status = 0
+    for mach in a.mach:
+        r = search(mach, a.rho_lo, a.rho_hi, a.tol, a.max_runs, a.case, a.runner, log)
+        out = os.path.join(a.case, f"boundary-M{mach}.json")
+        with open(out + ".tmp", "w") as f:
+            json.dump(r, f, indent=1)
+        os.replace(out + ".tmp", out)
+        if "neutral_density" in r:
+            print(f"boundary: Mach {mach}: neutral density {r['neutral_density']:.5g} +- {r['uncertainty']:.2g} "
+                  f"kg/m^3 (bracket {r['bracket'][0]:.5g} to {r['bracket'][1]:.5g}), {r['runs']} runs -> {out}")
+        if not r["ok"]:
+            print(f"boundary: Mach {mach}: {r['reason']}", file=sys.stderr)
+            status = 1
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,10 @@
+# The campaign scripts (pipelines/boundary_search.py, campaign_status.py, campaign_report.py)
+# driven as a user drives them, on synthetic runs.
+foreach(t boundary status)
+  add_test(NAME campaign_${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
+  set_tests_properties(campaign_${t} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+# A real headless browser renders the report: slow to start, and chromium is optional.
+add_test(NAME campaign_report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.sh ${CMAKE_BINARY_DIR}/bin
+                                              ${CMAKE_SOURCE_DIR})
+set_tests_properties(campaign_report_browser PROPERTIES LABELS validation TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -1,0 +1,36 @@
+#!/usr/bin/python3
+"""A stand-in for `make boundary-point` in the boundary-search test: the response of a point is a
+known function of density, made into a history by synthetic_run (first bending at 2 Hz growing at
+s(rho) with 2 % noise) and classified by the real classify.
+
+    fake_runner.py <bin> <case> MACH=<m> RHO=<rho>
+
+Response model: neutral density rho0(M) = 0.06 + 2 (M - 0.90)^2 kg/m^3 and growth rate
+s = 1.2 (sqrt(rho / rho0) - 1) 1/s (not linear in density: the interpolation is not exact).
+Each run appends a line to <case>/runs.log.
+"""
+import math
+import os
+import subprocess
+import sys
+
+
+def rho0(mach):
+    return 0.06 + 2 * (mach - 0.90) ** 2
+
+
+def main():
+    bin_dir, case = sys.argv[1], sys.argv[2]
+    kv = dict(x.split("=", 1) for x in sys.argv[3:])
+    mach, rho = kv["MACH"], kv["RHO"]
+    s = 1.2 * (math.sqrt(float(rho) / rho0(float(mach))) - 1)
+    run = os.path.join(case, f"M{mach}-rho{rho}")
+    subprocess.check_call([os.path.join(bin_dir, "synthetic_run"), f"growth:{s!r}:0.02", mach, rho, run])
+    subprocess.check_call([os.path.join(bin_dir, "classify"), "-q", os.path.join(run, "history.h5"), "-o",
+                           os.path.join(run, "verdict.json")], stdout=subprocess.DEVNULL)
+    with open(os.path.join(case, "runs.log"), "a") as f:
+        f.write(f"{mach} {rho}\n")
+
+
+if __name__ == "__main__":
+    main()

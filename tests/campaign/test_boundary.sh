@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The boundary search on a synthetic response model (fake_runner.py: growth rate a known,
+# nonlinear function of density, made into noisy histories and classified by the real classify):
+# at two Mach numbers it must find the known neutral density to the tolerance (the final bracket
+# holds it and is no wider than the tolerance) in at most 6 runs each, and running the same
+# command again must resume without a new run.
+set -euo pipefail
+bin=$1 src=$2 work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+py=/usr/bin/python3
+run() {
+  $py "$src/pipelines/boundary_search.py" --mach 0.93 0.96 --rho-lo 0.02 --rho-hi 0.25 --tol 0.005 --max-runs 8 \
+    --case "$work" --runner "$src/tests/campaign/fake_runner.py $bin $work" "$@"
+}
+run
+$py - "$work" <<'PY'
+import json, sys
+work = sys.argv[1]
+for mach in ("0.93", "0.96"):
+    r = json.load(open(f"{work}/boundary-M{mach}.json"))
+    rho0 = 0.06 + 2 * (float(mach) - 0.90) ** 2
+    a, b = r["bracket"]
+    assert r["ok"], r
+    assert b - a <= 0.005 + 1e-12, (mach, a, b)
+    assert a <= rho0 <= b, (mach, rho0, a, b)
+    assert abs(r["neutral_density"] - rho0) <= 0.005, (mach, r["neutral_density"], rho0)
+    assert r["uncertainty"] <= 0.005, r["uncertainty"]
+    assert r["runs"] <= 6, (mach, r["runs"])
+    print(f"Mach {mach}: neutral density {r['neutral_density']:.5f} (true {rho0:.5f}), bracket [{a:.5f}, {b:.5f}], "
+          f"{r['runs']} runs")
+PY
+n=$(wc -l < "$work/runs.log")
+run -q
+[[ $(wc -l < "$work/runs.log") == "$n" ]] || { echo "the repeated search ran new points"; exit 1; }
+# No sign change in the range: exit 1 with the reason.
+if $py "$src/pipelines/boundary_search.py" --mach 0.93 --rho-lo 0.15 --rho-hi 0.25 --case "$work" -q \
+    --runner "$src/tests/campaign/fake_runner.py $bin $work" 2> "$work/err"; then
+  echo "a range without a sign change was accepted"; exit 1
+fi
+grep -q "no sign change" "$work/err"
+echo "boundary search: both neutral densities found to the tolerance"

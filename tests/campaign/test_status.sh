@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The campaign status table on run folders in every state, their status.json written with the
+# fields delrun writes (libdel/solver/coupled/status_file.cpp): pending (no folder), running
+# (updated now, with an ETA), interrupted (state running but stale: a kill -9), stopped (exit 4),
+# failed (exit 1, first line of the message), done with its verdict; --failed lists the failed.
+set -euo pipefail
+bin=$1 src=$2 work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+py=/usr/bin/python3
+status() {  # folder state updated message
+  mkdir -p "$1"
+  cat > "$1/status.json" <<JSON
+{"state": "$2", "updated": "$3", "step": 1200, "time_s": 0.3, "end_time_s": 0.6,
+ "first_bending_cycles_done": 2.0, "first_bending_cycles_total": 4.0, "dt_s": 2.5e-4,
+ "wall_seconds_per_step": 0.5, "estimated_seconds_to_finish": 600, "tip_plunge_m": 0.001,
+ "tip_amplitude_m": 0.002, "tip_amplitude_root_chords": 0.004, "min_cell_volume_ratio": 0.9,
+ "latest_checkpoint": "checkpoints/ckpt-1000.h5"$4}
+JSON
+}
+now=$(date -u +%Y-%m-%dT%H:%M:%SZ)
+status "$work/M0.93-rho0.04" running "$now" ""
+status "$work/M0.93-rho0.05" running "2020-01-01T00:00:00Z" ""
+status "$work/M0.93-rho0.06" stopped "$now" ', "message": "SIGTERM: stopped at step 1200 with a checkpoint"'
+status "$work/M0.93-rho0.07" failed "$now" ', "message": "cell 123 would invert at t = 0.3 s\nsecond line"'
+"$bin/synthetic_run" growth:-0.3 0.93 0.08 "$work/M0.93-rho0.08" > /dev/null
+"$bin/classify" -q "$work/M0.93-rho0.08/history.h5" -o "$work/M0.93-rho0.08/verdict.json" > /dev/null
+status "$work/M0.93-rho0.08" finished "$now" ""
+$py "$src/pipelines/campaign_status.py" "$work"/M0.93-rho0.0{3,4,5,6,7,8} --json "$work/table.json" | tee "$work/out"
+$py - "$work" <<'PY'
+import json, sys
+rows = {r["point"]: r for r in json.load(open(sys.argv[1] + "/table.json"))}
+want = {"M0.93-rho0.03": "pending", "M0.93-rho0.04": "running", "M0.93-rho0.05": "interrupted",
+        "M0.93-rho0.06": "stopped (exit 4)", "M0.93-rho0.07": "failed (exit 1)", "M0.93-rho0.08": "done"}
+for p, s in want.items():
+    assert rows[p]["state"] == s, (p, rows[p]["state"], s)
+assert rows["M0.93-rho0.04"]["eta"] == "0:10:00", rows["M0.93-rho0.04"]
+assert rows["M0.93-rho0.04"]["wall"] == "0:10:00"  # 1200 steps x 0.5 s
+assert rows["M0.93-rho0.04"]["cycles"] == "2.00/4.00"
+assert rows["M0.93-rho0.07"]["message"] == "cell 123 would invert at t = 0.3 s"
+assert rows["M0.93-rho0.08"]["verdict"].startswith("stable"), rows["M0.93-rho0.08"]
+# The growth of -0.3/s at 2 Hz is e^{-0.15} - 1 = -0.139 a cycle.
+g = float(rows["M0.93-rho0.08"]["growth"].split()[0])
+assert abs(g - (-0.1393)) < 2e-3, g
+assert rows["M0.93-rho0.03"]["density"] == 0.03 and rows["M0.93-rho0.03"]["mach"] == 0.93
+PY
+[[ $($py "$src/pipelines/campaign_status.py" --failed "$work"/M0.93-rho0.0{3,4,5,6,7,8}) == "$work/M0.93-rho0.07" ]]
+grep -q "1 done, 1 failed, 1 interrupted, 1 pending, 1 running, 1 stopped" "$work/out"
+echo "campaign status: every state shown right"
