@@ -4,6 +4,8 @@
 # has everything is left alone in well under a second.
 #   pipelines/install-deps.sh          build, test (gmsh, clang-format included) and plot dependencies
 #   pipelines/install-deps.sh --peers  also the meshers/solvers the benchmarks compare against
+#   pipelines/install-deps.sh --browser  also chromium, for the validation test that renders the
+#                                      campaign report (optional: the default suite does not need it)
 set -euo pipefail
 
 packages=(build-essential cmake pkg-config git
@@ -14,7 +16,14 @@ packages=(build-essential cmake pkg-config git
           gmsh            # the default suite's import_gmsh test fills a surface with gmsh
           clang-format)   # the code_format test holds the C++ files to .clang-format
 peers=(python3-netgen tetgen calculix-ccx)
-[[ ${1:-} == --peers ]] && packages+=("${peers[@]}")
+browser=(chromium)
+for arg in "$@"; do
+  case $arg in
+    --peers) packages+=("${peers[@]}") ;;
+    --browser) packages+=("${browser[@]}") ;;
+    *) echo "install-deps: unknown option $arg (--peers, --browser)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "libdel/post/classify.hpp"
+#include "libdel/post/early_stop.hpp"
 #include "libdel/post/sinusoid_fit.hpp"
 
 using namespace del::post;
@@ -273,4 +274,42 @@ BOOST_AUTO_TEST_CASE(fit_recovers_two_modes_exactly_without_noise) {
   BOOST_TEST(a.omega == 2 * pi * 6.85, boost::test_tools::tolerance(1e-8));
   BOOST_TEST(b.rate == 0.3, boost::test_tools::tolerance(1e-6));
   BOOST_TEST(b.amplitude_end == 0.4e-3 * std::exp(0.3 * 3.0), boost::test_tools::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_CASE(early_stop_on_the_series_so_far) {
+  // What delrun --until-decided will do: classify the history so far at the end of every cycle
+  // and stop once the decided class held for 3 checks. A fluttering and a decaying history at
+  // 2 % noise stop within 8 of their 20 cycles with the right class; running the same checks
+  // again (a resumed run rebuilds its streak from its history) stops at the same cycle.
+  auto stop_cycle = [](const Signal& s, const std::string& want) {
+    ClassifyOptions o;
+    DecisionTracker tr(3);
+    for (int cycle = 2; cycle <= 20; ++cycle) {
+      const auto n = static_cast<std::size_t>(std::round(cycle / f_bend / dt)) + 1;
+      const std::span<const double> t(s.t.data(), n), x(s.x.data(), n), y(s.y.data(), n);
+      if (tr.update(classify(t, x, y, nullptr, o))) {
+        BOOST_TEST(tr.held_class() == want);
+        BOOST_TEST_MESSAGE(want << ": stopped after " << cycle << " cycles: " << tr.reason());
+        return cycle;
+      }
+    }
+    return 99;
+  };
+  const auto grow = history(21 / f_bend, dt, {{1e-4, 0.8, f_bend, 0.3}}, 0.02, 61);
+  const auto decay = history(21 / f_bend, dt, {{1e-3, -0.87, f_bend, 0.3}}, 0.02, 62);
+  const int g = stop_cycle(grow, "unstable"), d = stop_cycle(decay, "stable");
+  BOOST_TEST(g <= 8);
+  BOOST_TEST(d <= 8);
+  BOOST_TEST(stop_cycle(grow, "unstable") == g);
+  // A verdict that is not decided breaks the streak.
+  DecisionTracker tr(2);
+  Verdict v;
+  v.cls = "stable", v.decided = true;
+  BOOST_TEST(!tr.update(v));
+  Verdict u;
+  u.cls = "undecided";
+  BOOST_TEST(!tr.update(u));
+  BOOST_TEST(!tr.update(v));
+  BOOST_TEST(tr.update(v));
+  BOOST_CHECK_THROW(DecisionTracker(0), std::exception);
 }
