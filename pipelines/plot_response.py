@@ -59,15 +59,18 @@ def main():
         tt = np.linspace(w0, w1, 200)
         for axis, key, scale in ((ax[0, 0], "plunge_m", 1 / chord), (ax[1, 0], "pitch_rad", np.degrees(1.0))):
             g = v[key]
-            if g.get("amplitude"):
+            if g.get("amplitude") and g.get("growth_rate_per_s") is not None:
                 env = g["amplitude"] * scale * np.exp(g["growth_rate_per_s"] * (tt - w1))
                 axis.plot(tt, env, "k--", lw=1)
                 axis.plot(tt, -env, "k--", lw=1)
             axis.axvspan(w0, w1, color="0.9", zorder=0)
         gov = v.get("governing", "tip_plunge")
         g = next((m["velocity"] for m in v.get("modes", []) if "mode " + m["mode"] == gov), v["plunge_m"])
-        ax[0, 0].set_title(f"{v['class']} (confidence {v['confidence']:.2f}): {gov} grows "
-                           f"{g['growth_per_cycle']:+.4f} per cycle, {v['frequency_hz']:.3f} Hz")
+        gpc = g.get("growth_per_cycle")
+        cat = v.get("category", {}).get("label", "")
+        ax[0, 0].set_title(f"{v['class']}{' (' + cat + ')' if cat and cat != v['class'] else ''}, confidence "
+                           f"{v['confidence']:.2f}: {gov} grows "
+                           f"{'?' if gpc is None else format(gpc, '+.4f')} per cycle, {v['frequency_hz']:.3f} Hz")
     dh = np.gradient(h, t)
     ax[0, 1].plot(h[sel], dh[sel], lw=0.6)
     ax[0, 1].set_xlabel("plunge / c_r")

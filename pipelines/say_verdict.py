@@ -38,9 +38,14 @@ def main():
     run = os.path.dirname(a.verdict) or "."
     plots = [p for p in a.plots if os.path.exists(p)]
     where = f"; plots {', '.join(plots)}" if plots else ""
-    print(f"{os.path.basename(os.path.normpath(run))}: {v['class']} (confidence {v['confidence']:.2f}), "
-          f"{name} growth {g['growth_per_cycle']:+.4f} per cycle ({level:.0f} % interval {lo:+.4f} to {hi:+.4f}){where}; "
-          f"run folder {run}/")
+    num = lambda x: "unbounded" if x is None else f"{x:+.4f}"  # null: no fit bounds it yet
+    cat = v.get("category", {}).get("label")
+    kind = f"{v['class']}, {cat}" if cat and cat != v["class"] else v["class"]
+    fi = v.get("frequency_interval_hz") or [None, None]
+    freq = f", {v['frequency_hz']:.3f} Hz" + (f" [{fi[0]:.3f}, {fi[1]:.3f}]" if None not in fi else "")
+    print(f"{os.path.basename(os.path.normpath(run))}: {kind} (confidence {v['confidence']:.2f}){freq}, "
+          f"{name} growth {num(g['growth_per_cycle'])} per cycle ({level:.0f} % interval {num(lo)} to {num(hi)})"
+          f"{where}; run folder {run}/")
 
 
 if __name__ == "__main__":
