@@ -344,7 +344,8 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
       for (std::size_t j = i - 2; j <= i + 2; ++j) near.push_back(governing_env[j].amplitude);
       stray = std::max(stray, std::abs(std::log(median_of(near) / g->amplitude)));
     }
-    const bool amplitude_changed = stray > std::log(1.1);
+    // (Not for beating: the envelope's rise and fall is the beat itself, not a change.)
+    const bool amplitude_changed = !v.beating && stray > std::log(1.1);
     const bool mode_changed = !early.empty() && !v.dominant.empty() && early.front().first != v.dominant.front().first;
     if (amplitude_changed || mode_changed) {
       v.cls = "lco";

@@ -123,7 +123,8 @@ BOOST_AUTO_TEST_CASE(beating_over_four_beats_is_not_instability) {
   const auto b = history(8.0, dt, {{1e-3, 0.0, f_bend, 0.0}, {0.7e-3, 0.0, f_bend + 0.5, 1.0}}, 0.02, 21);
   const auto v = classify(b.t, b.x, b.y, nullptr, o);
   BOOST_TEST(v.beating);
-  BOOST_TEST((v.cls == "neutral" || v.cls == "lco" || v.cls == "undecided"), "class " << v.cls);
+  // Two steady modes: neutral (the envelope's rise and fall is the beat, not a limit cycle's change).
+  BOOST_TEST(v.cls == "neutral", "class " << v.cls);
   BOOST_TEST(std::abs(v.plunge.per_cycle) < 0.01, "growth per cycle " << v.plunge.per_cycle);
   // The same beating with one mode decaying slowly: still no instability, the growing-est mode governs.
   const auto c = history(8.0, dt, {{1e-3, 0.0, f_bend, 0.0}, {0.7e-3, -0.3, f_bend + 0.5, 1.0}}, 0.02, 22);
