@@ -2,7 +2,9 @@
 """Where every point of a campaign stands, from its run folder: a table on the terminal.
 
     campaign_status.py out/fx35-tdt-tiny/M0.93-rho0.03 out/fx35-tdt-tiny/M0.93-rho0.08 ...
-    campaign_status.py --failed RUN...      only the failed folders' paths, one a line (rerun-failed)
+    campaign_status.py --failed RUN...      only the failed folders' paths, one a line
+    campaign_status.py --set-aside-failed RUN...   move each failed folder to <folder>.failed-<n>
+                                            (its record kept; make then runs the point afresh)
     campaign_status.py --json status.json RUN...   the same table as JSON too
 
 State of a point (from the status.json delrun writes, docs/coupled-run.md, and verdict.json):
@@ -105,16 +107,27 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="*", help="run folders (need not exist yet: pending)")
     ap.add_argument("--failed", action="store_true", help="print only the failed folders, one a line")
+    ap.add_argument("--set-aside-failed", action="store_true",
+                    help="move each failed folder to <folder>.failed-<n> and say so")
     ap.add_argument("--json", help="also write the table as JSON to this file")
     ap.add_argument("--stale", type=float, default=300,
                     help="seconds without an update after which a running point counts as interrupted")
     a = ap.parse_args()
     now = dt.datetime.now(dt.timezone.utc)
     rows = [point(r, now, a.stale) for r in a.runs]
+    failed = [r["folder"] for r in rows if r["state"].startswith("failed")]
     if a.failed:
-        for r in rows:
-            if r["state"].startswith("failed"):
-                print(r["folder"])
+        for f in failed:
+            print(f)
+        return
+    if a.set_aside_failed:
+        for f in failed:
+            f = os.path.normpath(f)
+            n = 1
+            while os.path.exists(f"{f}.failed-{n}"):
+                n += 1
+            os.rename(f, f"{f}.failed-{n}")
+            print(f"rerun-failed: {f} kept as {f}.failed-{n}")
         return
     if a.json:
         with open(a.json + ".tmp", "w") as f:

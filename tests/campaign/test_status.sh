@@ -45,4 +45,26 @@ assert rows["M0.93-rho0.03"]["density"] == 0.03 and rows["M0.93-rho0.03"]["mach"
 PY
 [[ $($py "$src/pipelines/campaign_status.py" --failed "$work"/M0.93-rho0.0{3,4,5,6,7,8}) == "$work/M0.93-rho0.07" ]]
 grep -q "1 done, 1 failed, 1 interrupted, 1 pending, 1 running, 1 stopped" "$work/out"
+# rerun-failed's first step: the failed folder set aside (twice: numbered), the others untouched.
+for k in 1 2; do
+  $py "$src/pipelines/campaign_status.py" --set-aside-failed "$work"/M0.93-rho0.0{3,4,5,6,7,8} > /dev/null
+  [[ -f $work/M0.93-rho0.07.failed-$k/status.json && ! -e $work/M0.93-rho0.07 ]]
+  status "$work/M0.93-rho0.07" failed "$now" ', "message": "again"'
+done
+[[ -f $work/M0.93-rho0.06/status.json && -f $work/M0.93-rho0.08/verdict.json ]]
+# The make targets name every matrix point and the campaign scripts (dry run: nothing is run).
+matrix=$work/matrix.txt
+printf '0.93 0.04
+# a comment
+0.93 0.07
+' > "$matrix"
+make -n -s -C "$src" -f Makefile.runs status MATRIX="$matrix" OUT="$work/out" PYTHON=$py > "$work/make-status"
+grep -q "campaign_status.py $work/out/fx35-tdt-tiny/M0.93-rho0.04 $work/out/fx35-tdt-tiny/M0.93-rho0.07" \
+  "$work/make-status"
+# A boundary point reuses its Mach number's steady flow and, with NP = 2, the partition of the mesh.
+make -n -C "$src" -f Makefile.runs boundary-point MACH=0.93 RHO=0.0618 NP=2 OUT="$work/out" BUILD="$work/nobuild" \
+  PYTHON=$py > "$work/make-point" 2>&1 || true
+grep -q -- "--start-flow $work/out/fx35-tdt-tiny/steady-M0.93/flow.h5" "$work/make-point"
+grep -q -- "--partition $work/out/fx35-tdt-tiny/mesh-tiny-part-2x1.h5 -o $work/out/fx35-tdt-tiny/M0.93-rho0.0618" \
+  "$work/make-point"
 echo "campaign status: every state shown right"
