@@ -128,8 +128,12 @@ BOOST_AUTO_TEST_CASE(verdict_json_matches_docs_verdict_md) {
           BOOST_TEST(v.is_array());
         else if (type == "array of strings")
           BOOST_TEST((v.is_array() && (v.empty() || v[0].is_string())));
-        else if (type == "[t0, t1]")
+        else if (type == "[t0, t1]" || type == "[lo, hi]")
           BOOST_TEST((v.is_array() && v.size() == 2));
+        else if (type == "bool")
+          BOOST_TEST(v.is_boolean());
+        else if (type == "number or null")
+          BOOST_TEST((v.is_number() || v.is_null()));
         else
           BOOST_ERROR("unknown type '" << type << "'");
       }
