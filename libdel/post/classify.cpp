@@ -173,15 +173,22 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
   v.transient_end = transient_end(env_plunge, time.front(), v.window_end, v.period);
   const double te = v.transient_end;
   auto window_start = [&](double period) { return std::max(te, v.window_end - opts.window_cycles * period); };
+  // At least 24 samples a cycle of the response reach the fit however long the stretch (fewer
+  // would alias a second bending at three times the frequency), at least 3000 and at most 20000.
+  auto fit_signal = [&](std::span<const double> tt, std::span<const double> x, double t0, double t1, int modes) {
+    const double cycles = (t1 - t0) / v.period;
+    const int samples = static_cast<int>(std::clamp(24 * cycles, 3000.0, 20000.0));
+    return fit_damped_sinusoids(tt, x, t0, t1, modes, samples);
+  };
   v.window_start = window_start(v.period);
-  SinusoidFit fit = fit_damped_sinusoids(time, plunge, v.window_start, v.window_end, opts.max_modes);
+  SinusoidFit fit = fit_signal(time, plunge, v.window_start, v.window_end, opts.max_modes);
   if (opts.period <= 0) {
     if (const auto* c = governing_component(fit)) {
       const double measured = 2 * std::numbers::pi / c->omega;
       if (std::abs(measured - v.period) > 0.02 * v.period) {
         v.period = measured;
         v.window_start = window_start(v.period);
-        fit = fit_damped_sinusoids(time, plunge, v.window_start, v.window_end, opts.max_modes);
+        fit = fit_signal(time, plunge, v.window_start, v.window_end, opts.max_modes);
       }
     }
   }
@@ -189,7 +196,7 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
   // longer than the window would otherwise pass for growth or decay of one.
   const double window_length = v.window_end - v.window_start;
   if (v.window_start > te + 0.5 * window_length) {
-    SinusoidFit whole = fit_damped_sinusoids(time, plunge, te, v.window_end, opts.max_modes);
+    SinusoidFit whole = fit_signal(time, plunge, te, v.window_end, opts.max_modes);
     if (beats(whole) || beats(fit)) {
       v.beating = true;
       fit = std::move(whole);
@@ -201,7 +208,7 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
   // A response that decayed into the noise leaves a last window of mostly noise: then the whole
   // record after the transient decides, where the decay itself is.
   if (!v.beating && v.window_start > te && (!governing_component(fit) || fit.explained() < 0.5)) {
-    SinusoidFit whole = fit_damped_sinusoids(time, plunge, te, v.window_end, opts.max_modes);
+    SinusoidFit whole = fit_signal(time, plunge, te, v.window_end, opts.max_modes);
     if (governing_component(whole) && whole.explained() > fit.explained()) {
       fit = std::move(whole);
       v.window_start = te;
@@ -210,10 +217,10 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
   }
   const SinusoidComponent* gc = governing_component(fit);
   v.plunge = growth_of(fit, gc, opts.confidence);
-  const SinusoidFit fit_pitch = fit_damped_sinusoids(time, pitch, fit.t0, v.window_end, opts.max_modes);
+  const SinusoidFit fit_pitch = fit_signal(time, pitch, fit.t0, v.window_end, opts.max_modes);
   v.pitch = growth_of(fit_pitch, governing_component(fit_pitch), opts.confidence);
   if (v.window_start - te >= v.period) {
-    const SinusoidFit early_fit = fit_damped_sinusoids(time, plunge, te, v.window_start, opts.max_modes);
+    const SinusoidFit early_fit = fit_signal(time, plunge, te, v.window_start, opts.max_modes);
     v.plunge_early = growth_of(early_fit, governing_component(early_fit), opts.confidence);
   } else {
     v.plunge_early = growth_of(SinusoidFit{}, nullptr, opts.confidence);
@@ -275,7 +282,7 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
                                                      modal->labels.begin());
       std::vector<double> eta(n);
       for (std::size_t i = 0; i < n; ++i) eta[i] = modal->velocity[i * k + j];
-      const SinusoidFit mf = fit_damped_sinusoids(modal->time, eta, fit.t0, v.window_end, 2);
+      const SinusoidFit mf = fit_signal(modal->time, eta, fit.t0, v.window_end, 2);
       ModeGrowth mg{label, share, growth_of(mf, governing_component(mf), opts.confidence)};
       const bool usable = mf.ok && governing_component(mf) != nullptr;
       v.modes.push_back(mg);
