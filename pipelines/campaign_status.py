@@ -133,7 +133,11 @@ def main():
         with open(a.json + ".tmp", "w") as f:
             json.dump(rows, f, indent=1)
         os.replace(a.json + ".tmp", a.json)
-    cells = [[h for _, h in COLUMNS]] + [["" if r[k] is None else str(r[k]) for k, _ in COLUMNS] for r in rows]
+    def cell(r, k):
+        x = "" if r[k] is None else str(r[k])
+        return x[:97] + "..." if k == "message" and len(x) > 100 else x  # the JSON keeps it whole
+
+    cells = [[h for _, h in COLUMNS]] + [[cell(r, k) for k, _ in COLUMNS] for r in rows]
     width = [max(len(c[i]) for c in cells) for i in range(len(COLUMNS))]
     for i, c in enumerate(cells):
         print("  ".join(x.ljust(w) for x, w in zip(c, width)).rstrip())

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The status table on run folders made by real short delrun runs on the tiny FX-35 chain, one
+# in each state: done (a finished 30-step run, classified), running (a run going on, status every
+# second), stopped (that run sent SIGTERM: exit 4), interrupted (a run killed with kill -9: its
+# status still says running but is stale), failed (a 100 m/s kick inverts a cell: exit 1, first
+# line of the message) and pending (no folder).
+set -euo pipefail
+bin=$1 src=$2 work=$(mktemp -d)
+pids=()
+trap 'for p in "${pids[@]}"; do kill -9 "$p" 2> /dev/null || true; done; rm -rf "$work"' EXIT
+py=/usr/bin/python3
+cd "$work"
+"$bin/wingmesh" "$src/data/wings/fx35-tdt.toml" --resolution tiny -q -o wing.h5
+"$bin/modes" wing.h5 -q -o modes.h5
+"$bin/advfront" wing.h5 --resolution tiny -q -o mesh.h5
+"$bin/delrun" mesh.h5 wing.h5 --steady --max-steps 20 --mach 0.93 --density 0.08 -q -o steady
+coupled() {  # folder density extra options... (exec: a background run's $! is delrun itself)
+  local dir=$1 rho=$2
+  shift 2
+  exec "$bin/delrun" mesh.h5 wing.h5 modes.h5 --mach 0.93 --density "$rho" --start-flow steady/flow.h5 -q \
+    --no-plot -o "$dir" "$@"
+}
+status_of() { $py -c "import json,sys; print(json.load(open(sys.argv[1]))['state'])" "$1/status.json" 2> /dev/null; }
+wait_running() {  # folder: until its status says running (at most 120 s)
+  for _ in $(seq 1 240); do
+    [[ $(status_of "$1") == running ]] && return 0
+    sleep 0.5
+  done
+  echo "$1 never reported running"; exit 1
+}
+# done
+(coupled M0.93-rho0.05 0.05 --max-steps 30)
+"$bin/classify" M0.93-rho0.05/history.h5 --period 0.0003 -q -o M0.93-rho0.05/verdict.json > /dev/null
+# failed
+rc=0
+(coupled M0.93-rho0.07 0.07 --kick-velocity 100 --max-steps 400 2> /dev/null) || rc=$?
+[[ $rc == 1 ]] || { echo "the 100 m/s kick exited $rc, expected 1"; exit 1; }
+# interrupted: killed with kill -9 while running
+(coupled M0.93-rho0.06 0.06 --max-steps 100000 --status-seconds 1) &
+pids+=($!)
+wait_running M0.93-rho0.06
+kill -9 "${pids[-1]}"
+wait "${pids[-1]}" 2> /dev/null || true
+# running now, then stopped by SIGTERM
+(coupled M0.93-rho0.04 0.04 --max-steps 100000 --status-seconds 1) &
+pids+=($!)
+wait_running M0.93-rho0.04
+sleep 7  # the killed run's status grows stale (--stale 5 below); the live one is refreshed every second
+table() { $py "$src/pipelines/campaign_status.py" --stale 5 M0.93-rho0.0{3,4,5,6,7} --json "$1"; }
+table running.json
+kill -TERM "${pids[-1]}"
+rc=0
+wait "${pids[-1]}" || rc=$?
+[[ $rc == 4 ]] || { echo "SIGTERM exited $rc, expected 4"; exit 1; }
+table final.json
+$py - <<'PY'
+import json
+def states(f):
+    return {r["point"]: r for r in json.load(open(f))}
+a, b = states("running.json"), states("final.json")
+want_a = {"M0.93-rho0.03": "pending", "M0.93-rho0.04": "running", "M0.93-rho0.05": "done",
+          "M0.93-rho0.06": "interrupted", "M0.93-rho0.07": "failed (exit 1)"}
+for p, s in want_a.items():
+    assert a[p]["state"] == s, (p, a[p]["state"], s)
+assert a["M0.93-rho0.04"]["eta"] != "-", a["M0.93-rho0.04"]
+assert b["M0.93-rho0.04"]["state"] == "stopped (exit 4)", b["M0.93-rho0.04"]
+assert a["M0.93-rho0.07"]["message"], a["M0.93-rho0.07"]
+assert "\n" not in a["M0.93-rho0.07"]["message"]
+assert a["M0.93-rho0.05"]["verdict"], a["M0.93-rho0.05"]
+print("failed:", a["M0.93-rho0.07"]["message"])
+PY
+echo "campaign status on real runs: every state shown right"
