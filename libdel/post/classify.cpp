@@ -349,11 +349,18 @@ Verdict classify(std::span<const double> time, std::span<const double> plunge, s
       if (p.time < t_from || p.time >= v.window_start || !(g->amplitude > 0)) continue;
       std::vector<double> near;
       for (std::size_t j = i - 2; j <= i + 2; ++j) near.push_back(governing_env[j].amplitude);
-      stray = std::max(stray, std::abs(std::log(median_of(near) / g->amplitude)));
+      // Against the window's own exponential carried back to that time (a slow steady trend
+      // inside the neutral band is no change of regime).
+      const double carried = g->amplitude * std::exp(g->fit.rate * (p.time - v.window_end));
+      stray = std::max(stray, std::abs(std::log(median_of(near) / carried)));
     }
     // (Not for beating: the envelope's rise and fall is the beat itself, not a change.)
     const bool amplitude_changed = !v.beating && stray > std::log(1.1);
-    const bool mode_changed = !early.empty() && !v.dominant.empty() && early.front().first != v.dominant.front().first;
+    // The dominant mode changed: a different mode leads, clearly (the former leader holds less
+    // than 80 % of the new one's share: near-equal shares swapping places are no change).
+    const bool mode_changed = !early.empty() && !v.dominant.empty() &&
+                              early.front().first != v.dominant.front().first &&
+                              share_of(v.dominant, early.front().first) < 0.8 * v.dominant.front().second;
     if (amplitude_changed || mode_changed) {
       v.cls = "lco";
       v.notes.push_back(amplitude_changed ? "amplitude settled after changing before the window"

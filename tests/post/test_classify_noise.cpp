@@ -314,3 +314,13 @@ BOOST_AUTO_TEST_CASE(early_stop_on_the_series_so_far) {
   BOOST_TEST(tr.update(v));
   BOOST_CHECK_THROW(DecisionTracker(0), std::exception);
 }
+
+BOOST_AUTO_TEST_CASE(slow_steady_trend_inside_the_band_is_neutral_not_a_limit_cycle) {
+  // -0.3 % a cycle for 60 cycles (the amplitude falls by 16 %): inside the 1 % band, and no
+  // change of regime (the window's own rate carried back explains the record), so neutral.
+  ClassifyOptions o;
+  const auto s = history(60 / f_bend, dt, {{1e-3, std::log1p(-0.003) * f_bend, f_bend, 0.3}}, 0.01, 71);
+  const auto v = classify(s.t, s.x, s.y, nullptr, o);
+  BOOST_TEST(v.cls == "neutral", "class " << v.cls);
+  BOOST_TEST(v.plunge.per_cycle == -0.003, boost::test_tools::tolerance(0.1));
+}
