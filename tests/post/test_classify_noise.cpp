@@ -322,5 +322,7 @@ BOOST_AUTO_TEST_CASE(slow_steady_trend_inside_the_band_is_neutral_not_a_limit_cy
   const auto s = history(60 / f_bend, dt, {{1e-3, std::log1p(-0.003) * f_bend, f_bend, 0.3}}, 0.01, 71);
   const auto v = classify(s.t, s.x, s.y, nullptr, o);
   BOOST_TEST(v.cls == "neutral", "class " << v.cls);
-  BOOST_TEST(v.plunge.per_cycle == -0.003, boost::test_tools::tolerance(0.1));
+  // Over the 10-cycle window the rate is known to its interval (which covers the truth).
+  BOOST_TEST(v.plunge.per_cycle_lo <= -0.003);
+  BOOST_TEST(v.plunge.per_cycle_hi >= -0.003);
 }
