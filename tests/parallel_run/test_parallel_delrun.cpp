@@ -189,6 +189,20 @@ BOOST_AUTO_TEST_CASE(partition_of_another_mesh_or_rank_count_is_refused) {
   BOOST_TEST(!fs::exists(c.dir.path() / "bad1" / "history.h5"));
 }
 
+// The dual time-stepping scheme runs on one rank in this version: on two it is refused as bad
+// input (exit 3, on every rank) before any output, with the way out in the message.
+BOOST_AUTO_TEST_CASE(dual_scheme_on_several_ranks_is_refused) {
+  const Chain& c = chain();
+  std::string err;
+  const std::string out = c.dir.file("dual-2");
+  BOOST_TEST(run_program(mpi + "2 " + bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes +
+                             " --mach 0.93 --density 0.08 --start-flow " + c.start +
+                             " --time-scheme dual --max-steps 2 -q --no-plot -o " + out,
+                         &err) == 3);
+  BOOST_TEST(err.find("--time-scheme dual runs on one rank") != std::string::npos, err);
+  BOOST_TEST(!fs::exists(fs::path(out) / "history.h5"));
+}
+
 BOOST_AUTO_TEST_CASE(a_failing_rank_stops_every_rank) {
   const Chain& c = chain();
   std::string err;
