@@ -70,6 +70,8 @@ class CoupledRun {
   // ---- the phases, in order ----
   void open_folder();
   void build_solvers();
+  /// The spring options of --spring-sweeps, --spring-tolerance, --spring-exponent (both schemes).
+  [[nodiscard]] motion::SpringOptions spring_options() const;
   void build_dual();  ///< build_solvers of --time-scheme dual (dual_solvers.cpp)
   void initial_state();
   void open_outputs();

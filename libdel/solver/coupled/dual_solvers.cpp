@@ -45,10 +45,7 @@ void CoupledRun::build_dual() {
     implicit_.emplace(*dual_model_, mass, io);
     wing_.emplace(plate_mesh, in_.coupling);
     const auto roles = motion::roles_from_tags(in_.node_tags);
-    motion::SpringOptions sp;
-    sp.sweeps = o_.spring_sweeps;
-    sp.tolerance = o_.spring_tolerance;
-    sp.stiffness_exponent = o_.spring_exponent;
+    const motion::SpringOptions sp = spring_options();
     mesh_motion_.emplace(in_.mesh.x, flow_->topology().edge, in_.mesh.tets, roles, sp);
     parts = {&plate_mesh, &*implicit_, &*wing_, &*mesh_motion_};
     os << "; plate " << plate_mesh.n_nodes() << " nodes, Newmark average acceleration, "

@@ -9,6 +9,14 @@
 
 namespace del::coupled {
 
+motion::SpringOptions CoupledRun::spring_options() const {
+  motion::SpringOptions sp;
+  sp.sweeps = o_.spring_sweeps;
+  sp.tolerance = o_.spring_tolerance;
+  sp.stiffness_exponent = o_.spring_exponent;
+  return sp;
+}
+
 void CoupledRun::build_solvers() {
   const auto& c = in_.conditions;
   // The flow on this rank's slab (the whole mesh on one rank); the plate, the wing surface and the
@@ -34,10 +42,7 @@ void CoupledRun::build_solvers() {
     plate_dt_ = plate_->stable_step();
     wing_.emplace(plate_mesh, in_.coupling);
     const auto roles = motion::roles_from_tags(in_.node_tags);
-    motion::SpringOptions sp;
-    sp.sweeps = o_.spring_sweeps;
-    sp.tolerance = o_.spring_tolerance;
-    sp.stiffness_exponent = o_.spring_exponent;
+    const motion::SpringOptions sp = spring_options();
     // The springs on the whole mesh's edges (the serial ones, in the serial order).
     std::optional<fluid::EdgeTopology> whole;
     if (partitioned) whole.emplace(fluid::build_edge_topology(in_.mesh.x, in_.mesh.tets, in_.mesh.faces));
