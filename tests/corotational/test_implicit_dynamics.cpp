@@ -1,7 +1,10 @@
-// Implicit (Newmark average acceleration) dynamics of the corotational plate: the first bending
-// frequency against the linear modes and the rule's own phase error, second order in dt, energy
-// conservation of the linear limit at steps far beyond the explicit limit, equilibrium kept under
-// a load, and Newton's quadratic convergence on the exact tangent.
+// Implicit dynamics of the corotational plate. Average acceleration (rho_inf = 1): the first
+// bending frequency against the linear modes and the rule's own phase error, second order in dt,
+// energy conservation of the linear limit at steps far beyond the explicit limit, equilibrium
+// kept under a load. Generalized-alpha (rho_inf < 1): the linear plate's modal state follows the
+// published amplification matrix (Chung & Hulbert 1993) and the unresolved modes are damped.
+// Both: Newton's quadratic convergence on the exact tangent at large amplitude.
+#include <Eigen/Dense>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <sstream>
@@ -64,7 +67,79 @@ double newmark_frequency(double f, double per_cycle) {
   return 2.0 * std::atan(0.5 * w * dt) / dt / (2 * M_PI);
 }
 
+// The amplification matrix of generalized-alpha for the undamped oscillator x'' + omega^2 x = 0
+// on the state (x, dt x', dt^2 x''), written here from Chung & Hulbert (J. Appl. Mech. 60 (1993)
+// 371-375), eqs. 4-6 and 25, independently of the library's parameters: am = (2 rho - 1)/(rho + 1),
+// af = rho/(rho + 1), gamma = 1/2 - am + af, beta = (1 - am + af)^2/4, and
+//   (1 - am) a1 + am a0 + omega^2 ((1 - af) x1 + af x0) = 0,
+//   x1 = x0 + dt v0 + dt^2 ((1/2 - beta) a0 + beta a1),  v1 = v0 + dt ((1 - gamma) a0 + gamma a1).
+Eigen::Matrix3d alpha_amplification(double rho, double omega_dt) {
+  const double am = (2 * rho - 1) / (rho + 1), af = rho / (rho + 1);
+  const double g = 0.5 - am + af, b = 0.25 * (1 - am + af) * (1 - am + af), w2 = omega_dt * omega_dt;
+  Eigen::Matrix3d lhs, rhs;  // lhs [x1, v1 dt, a1 dt^2] = rhs [x0, v0 dt, a0 dt^2]
+  lhs << w2 * (1 - af), 0, 1 - am, 1, 0, -b, 0, 1, -g;
+  rhs << -w2 * af, 0, -am, 1, 1, 0.5 - b, 0, 1, 1 - g;
+  return lhs.partialPivLu().solve(rhs);
+}
+
 }  // namespace
+
+BOOST_AUTO_TEST_CASE(generalized_alpha_follows_its_amplification_matrix) {
+  // FX-35 plate on 4 x 4 cells, 4 mm, kicked in 1B to a tip amplitude of 1e-4 m / max(1, omega
+  // dt) (the linear limit: the amplitude's frequency shift is ~4e-7, and the constant-velocity
+  // start of Newton, q + dt v, stays as small). The modal state (phi^T M q, phi^T M v dt,
+  // phi^T M a dt^2) of the linear plate must follow A^n of the oscillator at omega_1B dt, for
+  // 100, 20, 2 and 0.05 steps per 1B period (omega dt = 0.063 to 126) and rho_inf 0.9 and 0.6,
+  // within 1e-4 of the kick's modal amplitude (the bound covers the nonlinearity; measured
+  // ~1e-5). And the properties the rule is chosen for, from A: a mode at 100 steps per period
+  // loses less than 1e-6 of its amplitude a period at rho_inf 0.9, and at omega dt = 126 the
+  // plate's mode has lost more than 80 % of its energy after 20 steps at 0.9 (A's pair tends
+  // to a double root at -rho_inf, so the decay is rho_inf^n times a linear factor: A predicts
+  // 0.13 of the start left).
+  const auto mesh = structure::testing::wing(structure::testing::fx35, 4, 4);
+  const auto mat = aluminium(0.004);
+  const auto modes = structure::plate_modes(mesh, mat, 1);
+  const CorotationalPlate plate(mesh, mat);
+  double wmax = 0;
+  for (Index i = 0; i < mesh.n_nodes(); ++i) wmax = std::max(wmax, std::abs(modes.shapes(5 * i + 2, 0)));
+  const double omega = modes.omega(0);
+  const Eigen::VectorXd phi = modes.shapes.col(0), mphi = modes.mass * phi;
+  for (const double rho : {0.9, 0.6}) {
+    ImplicitOptions io;
+    io.rho_inf = rho;
+    ImplicitDynamics dyn(plate, modes.mass, io);
+    for (const auto& [per_cycle, steps] : {std::pair{100.0, 300}, {20.0, 60}, {2.0, 20}, {0.05, 20}}) {
+      const double dt = 1.0 / (modes.frequency(0) * per_cycle);
+      const double amp = 1e-4 / wmax / std::max(1.0, omega * dt);
+      ImplicitState s = dyn.rest(), next;
+      s.s.v = (amp * omega) * phi;
+      const double e0 = dyn.kinetic_energy(s.s.v);
+      const Eigen::Matrix3d a = alpha_amplification(rho, omega * dt);
+      Eigen::Vector3d exact(0, amp * omega * dt, 0);
+      double worst = 0;
+      for (int n = 0; n < steps; ++n) {
+        (void)dyn.step(s, dt, {}, next);
+        std::swap(s, next);
+        exact = a * exact;
+        const Eigen::Vector3d got(mphi.dot(s.s.q), mphi.dot(s.s.v) * dt, mphi.dot(s.a) * dt * dt);
+        // Each component against the kick's amplitude in that component's units.
+        const Eigen::Vector3d unit(amp, amp * omega * dt, amp * omega * omega * dt * dt);
+        worst = std::max(worst, ((got - exact).array() / unit.array()).abs().maxCoeff());
+      }
+      const double e = (dyn.kinetic_energy(s.s.v) + plate.strain_energy(s.s.q)) / e0;
+      BOOST_TEST_MESSAGE("rho_inf " << rho << ", " << per_cycle << " steps per 1B period (omega dt " << omega * dt
+                                    << "): largest modal-state error " << worst << " of the kick, energy after "
+                                    << steps << " steps " << e << " of the start");
+      BOOST_TEST(worst < 1e-4);
+      if (per_cycle == 100.0 && rho == 0.9) {
+        const double radius = a.eigenvalues().cwiseAbs().maxCoeff();
+        BOOST_TEST_MESSAGE("  amplitude lost per period " << 1 - std::pow(radius, per_cycle));
+        BOOST_TEST(1 - std::pow(radius, per_cycle) < 1e-6);
+      }
+      if (per_cycle == 0.05 && rho == 0.9) BOOST_TEST(e < 0.2);
+    }
+  }
+}
 
 BOOST_AUTO_TEST_CASE(first_bending_frequency_at_second_order) {
   // FX-35 plate on 4 x 4 cells, 4 mm, physical mass, kicked in 1B to a tip
@@ -173,27 +248,32 @@ BOOST_AUTO_TEST_CASE(newton_converges_quadratically_at_large_amplitude) {
   const auto mat = aluminium(0.004);
   const auto modes = structure::plate_modes(mesh, mat, 1);
   const CorotationalPlate plate(mesh, mat);
-  ImplicitDynamics dyn(plate, modes.mass);
   double wmax = 0;
   for (Index i = 0; i < mesh.n_nodes(); ++i) wmax = std::max(wmax, std::abs(modes.shapes(5 * i + 2, 0)));
-  ImplicitState s = dyn.rest(), next;
-  s.s.v = (0.12 / wmax * modes.omega(0)) * modes.shapes.col(0);
-  int checked = 0;
-  for (int n = 0; n < 13; ++n) {
-    const auto rep = dyn.step(s, 0.02 / modes.frequency(0), {}, next);
-    std::swap(s, next);
-    std::ostringstream os;
-    for (const double r : rep.residuals) os << " " << r;
-    if (n % 4 == 0 || n == 12)
-      BOOST_TEST_MESSAGE("step " << n + 1 << ", tip " << s.s.q.cwiseAbs().maxCoeff() << " m: residuals" << os.str());
-    BOOST_TEST(rep.iterations <= 7);
-    for (std::size_t i = 0; i + 1 < rep.residuals.size(); ++i) {
-      const double e = rep.residuals[i], e1 = rep.residuals[i + 1];
-      if (e < 0.1 && e1 > 1e-8) {  // above the round-off floor (~1e-9 at this amplitude)
-        BOOST_TEST(e1 <= e * e);
-        ++checked;
+  for (const double rho : {1.0, 0.9}) {  // average acceleration and the damped rule of the dual run
+    BOOST_TEST_MESSAGE("rho_inf " << rho);
+    ImplicitOptions io;
+    io.rho_inf = rho;
+    ImplicitDynamics dyn(plate, modes.mass, io);
+    ImplicitState s = dyn.rest(), next;
+    s.s.v = (0.12 / wmax * modes.omega(0)) * modes.shapes.col(0);
+    int checked = 0;
+    for (int n = 0; n < 13; ++n) {
+      const auto rep = dyn.step(s, 0.02 / modes.frequency(0), {}, next);
+      std::swap(s, next);
+      std::ostringstream os;
+      for (const double r : rep.residuals) os << " " << r;
+      if (n % 4 == 0 || n == 12)
+        BOOST_TEST_MESSAGE("step " << n + 1 << ", tip " << s.s.q.cwiseAbs().maxCoeff() << " m: residuals" << os.str());
+      BOOST_TEST(rep.iterations <= 7);
+      for (std::size_t i = 0; i + 1 < rep.residuals.size(); ++i) {
+        const double e = rep.residuals[i], e1 = rep.residuals[i + 1];
+        if (e < 0.1 && e1 > 1e-8) {  // above the round-off floor (~1e-9 at this amplitude)
+          BOOST_TEST(e1 <= e * e);
+          ++checked;
+        }
       }
     }
+    BOOST_TEST(checked >= 5);
   }
-  BOOST_TEST(checked >= 5);
 }

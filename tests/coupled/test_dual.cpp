@@ -109,6 +109,21 @@ BOOST_AUTO_TEST_CASE(resume_with_the_other_time_scheme_is_refused) {
   BOOST_TEST(rc == 3, err);
 }
 
+BOOST_AUTO_TEST_CASE(resume_with_another_plate_rule_is_refused) {
+  // The plate's spectral radius is part of the fingerprint as well (a run folder of the
+  // average-acceleration rule resumes only with --plate-rho-inf 1), and one outside [0, 1] is bad
+  // input: exit 3 both.
+  const Chain& c = chain();
+  const std::string ref = reference();
+  std::string err;
+  int rc = run_program(c.coupled() + run_args + "--plate-rho-inf 1 --resume -o " + ref, &err);
+  BOOST_TEST(rc == 3, err);
+  BOOST_TEST(err.find("resume") != std::string::npos, err);
+  rc = run_program(c.coupled() + run_args + "--plate-rho-inf 1.5 -o " + c.run_dir("dual-bad-rho"), &err);
+  BOOST_TEST(rc == 3, err);
+  BOOST_TEST(err.find("--plate-rho-inf 1.5 must be in [0, 1]") != std::string::npos, err);
+}
+
 BOOST_AUTO_TEST_CASE(rigid_dual_run_holds_the_steady_flow) {
   // --rigid with the dual scheme: the flow alone in dual time on the fixed mesh, from the steady
   // start flow (converged by 1e-4), 10 steps of 1/50 cycle: CL stays within 1e-3 of its start

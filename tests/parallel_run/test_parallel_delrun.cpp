@@ -245,12 +245,15 @@ BOOST_AUTO_TEST_CASE(dual_scheme_on_two_ranks_equals_serial_bit_for_bit) {
   std::string err;
   // A cell inverted by a 100 m/s kick nearly without air (the springs: the default blend carries the
   // mesh further): every rank finds it alike (the motion is replicated), so they save the last good
-  // state together and stop with exit 1.
+  // state together and stop with exit 1. The average-acceleration plate: the kick moves the tip
+  // 0.29 m in the first step, where the default generalized-alpha's Newton (rho_inf 0.9) gives way
+  // before the mesh does (measured on the coarse tunnel: 0.9 a plate failure; 0.95 and 1 the
+  // inversion), and this case is about the inversion.
   const std::string inv = c.dir.file("dual-2-inverted");
   BOOST_TEST(run_program(mpi + "2 " + bin + "/delrun " + c.mesh + " " + c.wing + " " + c.modes +
                              " --mach 0.93 --density 1e-6 --start-flow " + c.start +
                              " --time-scheme dual --steps-per-cycle 50 --kick-velocity 100 --cycles 0.5 -q --no-plot "
-                             "--mesh-motion springs -o " +
+                             "--mesh-motion springs --plate-rho-inf 1 -o " +
                              inv,
                          &err) == 1);
   BOOST_TEST(err.find("a fluid cell inverted") != std::string::npos, err);

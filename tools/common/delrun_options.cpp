@@ -208,6 +208,13 @@ void add_delrun_options(CLI::App& app, DelrunCommandLine& cl) {
                "dual: the plate mass with the explicit run's remedies (--rotary-scaling, --selective-mass) "
                "instead of the physical one, to compare the schemes on the same plate")
       ->group(dg);
+  app.add_option("--plate-rho-inf", du.plate_rho_inf,
+                 "dual: the plate's generalized-alpha spectral radius at infinite step, in [0, 1]: 1 is Newmark's "
+                 "average acceleration (undamped); below 1 the unresolved membrane modes are damped towards it per "
+                 "step, which keeps Newton converging at limit-cycle amplitudes, while a mode resolved by 100 steps "
+                 "a cycle loses ~1e-7 per cycle at 0.9 (docs/coupled-run.md)")
+      ->capture_default_str()
+      ->group(dg);
 
   const char* s = "Structure (coupled and structure-only runs)";
   app.add_option("--kick-mode", o.kick_mode, "Mode to kick: 1-based index or label (1B, 1T, 2B, ...)")

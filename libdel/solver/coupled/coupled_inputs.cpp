@@ -37,6 +37,8 @@ void check_options(const CoupledRunOptions& o, const solver::StructureRunOptions
               "--blend-exponent " << o.blend_exponent << " must be an integer in 2..8");
   DEL_REQUIRE(finite(o.blend_tolerance) && o.blend_tolerance >= 0 && o.blend_tolerance <= 1,
               "--blend-tolerance " << o.blend_tolerance << " must be in [0, 1]");
+  DEL_REQUIRE(finite(o.dual.plate_rho_inf) && o.dual.plate_rho_inf >= 0 && o.dual.plate_rho_inf <= 1,
+              "--plate-rho-inf " << o.dual.plate_rho_inf << " must be in [0, 1]");
   DEL_REQUIRE(finite(o.steady_drop) && o.steady_drop > 0 && o.steady_drop < 1,
               "--steady-drop " << o.steady_drop << " must be in (0, 1)");
   DEL_REQUIRE(o.steady_max_steps >= 1, "--steady-max-steps " << o.steady_max_steps << " must be >= 1");
@@ -102,6 +104,8 @@ std::string fingerprint(const CoupledInputs& in, const CoupledRunOptions& o, con
     os << "time_scheme dual\nsteps_per_cycle " << d.steps_per_cycle << "\ninner_drop " << d.inner_drop << "\ninner_max "
        << d.inner_max << "\ncouple_every " << d.couple_every << "\npseudo_cfl " << d.pseudo_cfl << "\nsmoothing "
        << d.smoothing << "\nremedies " << d.remedies << "\n";
+    // Appended only when the plate rule damps (folders of the average-acceleration rule resume).
+    if (d.plate_rho_inf != 1) os << "plate_rho_inf " << d.plate_rho_inf << "\n";
     if (d.pseudo_solver != "rk5")  // appended only when not the smoother (earlier dual folders resume)
       os << "pseudo_solver " << d.pseudo_solver << "\nlusgs_sweeps " << d.lusgs_sweeps << "\nlusgs_omega "
          << d.lusgs_omega << "\n";

@@ -23,7 +23,7 @@ enum class MeshUpdate { stage, step };
 
 /// How the run marches in time (`--time-scheme`): the explicit five-stage DEL step at the stable
 /// step (docs/method.md section 7), or dual time stepping at a physical step chosen for accuracy
-/// (BDF2 flow with pseudo-time inner iterations, Newmark plate, strong coupling: section 9).
+/// (BDF2 flow with pseudo-time inner iterations, generalized-alpha plate, strong coupling: section 9).
 enum class TimeScheme { explicit_rk, dual };
 
 /// The dual scheme's settings (`--steps-per-cycle`, `--inner-drop`, ...; docs/coupled-run.md).
@@ -43,6 +43,9 @@ struct DualRunOptions {
   bool frozen_switch = false;         ///< newton-krylov: the iterate's pressure switch in the J v differences
   double smoothing = 0.0;             ///< implicit residual smoothing coefficient (0: off)
   bool remedies = false;              ///< plate mass with the explicit run's stable-step remedies (default physical)
+  /// The plate's generalized-alpha spectral radius (1: average acceleration, undamped). 0.9: the
+  /// membrane modes damped, the resolved ones not (docs/coupled-run.md "Limit-cycle amplitudes").
+  double plate_rho_inf = 0.9;
 };
 
 /// Stopping once the verdict is certain (`--until-decided`; docs/coupled-run.md "Stopping once

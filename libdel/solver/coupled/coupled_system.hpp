@@ -45,7 +45,7 @@ struct CoupledState {
   motion::InteriorMotionState motion;
   double air_work = 0;  ///< J, work done by the air on the wing since the start
   // Dual time stepping only (empty for the explicit scheme; dual_system.hpp): the level before
-  // (BDF2 needs W and x at n-1) and the plate's acceleration (Newmark needs it at n).
+  // (BDF2 needs W and x at n-1) and the plate's acceleration (generalized-alpha needs it at n).
   fluid::State w_prev;
   Points3 x_prev;
   Eigen::VectorXd a;

@@ -71,6 +71,7 @@ void CoupledRun::build_dual(const RankLayout& layout) {
                    : structure::assemble_mass(plate_mesh, in_.plate.material);
     corotational::ImplicitOptions io;
     io.tolerance = 1e-8;  // above the round-off floor of the corotational force at flutter amplitudes
+    io.rho_inf = d.plate_rho_inf;
     implicit_.emplace(*dual_model_, mass, io);
     wing_.emplace(plate_mesh, in_.coupling);
     const auto roles = motion::roles_from_tags(in_.node_tags);
@@ -80,8 +81,12 @@ void CoupledRun::build_dual(const RankLayout& layout) {
     if (partitioned) whole.emplace(fluid::build_edge_topology(in_.mesh.x, in_.mesh.tets, in_.mesh.faces));
     mesh_motion_.emplace(in_.mesh.x, partitioned ? whole->edge : flow_->topology().edge, in_.mesh.tets, roles, sp);
     parts = {&plate_mesh, &*implicit_, &*wing_, &*mesh_motion_};
-    os << "; plate " << plate_mesh.n_nodes() << " nodes, Newmark average acceleration, "
-       << (d.remedies ? "mass with the explicit run's remedies" : "physical mass") << "; plate and mesh every "
+    os << "; plate " << plate_mesh.n_nodes() << " nodes, ";
+    if (d.plate_rho_inf == 1)
+      os << "Newmark average acceleration, ";
+    else
+      os << "generalized-alpha with spectral radius " << d.plate_rho_inf << ", ";
+    os << (d.remedies ? "mass with the explicit run's remedies" : "physical mass") << "; plate and mesh every "
        << d.couple_every << " pseudo iterations";
   }
   if (world_.root()) log_.note(os.str());

@@ -25,6 +25,7 @@ void DualSystem::energies_of_state() {
     CpuScope t(timings_.coupling);
     parts_.wing->aero_load(s_.s.q, surface_state(), gamma_, f_air_);
   }
+  s_.f = f_air_;  // the load at the state, for the plate rule's force average
   CpuScope t(timings_.structure);
   e_.kinetic = parts_.dynamics->kinetic_energy(s_.s.v);
   e_.strain = parts_.dynamics->plate().strain_energy(s_.s.q);

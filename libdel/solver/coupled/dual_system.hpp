@@ -1,8 +1,8 @@
 #pragma once
 // The coupled step of the dual time-stepping scheme (docs/method.md section 9): the flow in BDF2
-// with pseudo-time inner iterations (libdel/fluid/dual_time.hpp), the plate by Newmark's average
-// acceleration rule with Newton (libdel/structure/corotational/implicit_dynamics.hpp), both second
-// order, coupled strongly inside the inner loop. A physical step n -> n+1:
+// with pseudo-time inner iterations (libdel/fluid/dual_time.hpp), the plate by generalized-alpha
+// (average acceleration at --plate-rho-inf 1) with Newton
+// (libdel/structure/corotational/implicit_dynamics.hpp), both second order, coupled strongly inside the inner loop. A physical step n -> n+1:
 //   1. the mesh motion starts the step from x[n] (its predictor);
 //   2. repeat until the flow residual has fallen by --inner-drop or --inner-max iterations:
 //      a. the plate at t[n+1] by Newton under the follower load of the current flow iterate
@@ -12,7 +12,7 @@
 //      c. the flow's end mesh x[n+1] set (geometry, GCL mesh fluxes, BDF mesh velocity);
 //      d. --couple-every pseudo iterations of the flow;
 //   3. the work of the air by the trapezoid rule on the displacement, (q[n+1] - q[n]) . (f[n] +
-//      f[n+1]) / 2, the rule's exact energy balance for the linear plate.
+//      f[n+1]) / 2, the average-acceleration rule's exact energy balance for the linear plate.
 // So the wing and the air meet at t[n+1] to the inner tolerance: no lag between them.
 // Rigid mode: no plate, the mesh fixed, the flow alone in dual time.
 //

@@ -7,6 +7,12 @@
 
 namespace del::corotational {
 
+AlphaParameters::AlphaParameters(double rho)
+    : am((2 * rho - 1) / (rho + 1)),
+      af(rho / (rho + 1)),
+      gamma(0.5 - am + af),
+      beta(0.25 * (1 - am + af) * (1 - am + af)) {}
+
 ImplicitDynamics::ImplicitDynamics(const CorotationalPlate& plate, const structure::SparseMatrix& mass,
                                    const ImplicitOptions& options)
     : plate_(plate), mass_(mass), dofs_(structure::DofMap::clamped(plate.mesh())), opt_(options) {
@@ -15,6 +21,8 @@ ImplicitDynamics::ImplicitDynamics(const CorotationalPlate& plate, const structu
   DEL_REQUIRE(opt_.max_iterations >= 1 && opt_.tolerance > 0, "implicit plate: max_iterations "
                                                                   << opt_.max_iterations << " and tolerance "
                                                                   << opt_.tolerance << " must be positive");
+  DEL_REQUIRE(opt_.rho_inf >= 0 && opt_.rho_inf <= 1,
+              "implicit plate: the spectral radius rho_inf " << opt_.rho_inf << " must be in [0, 1]");
   mass_free_ = structure::restrict(mass_, dofs_);
   // Round-off of the internal force (see step): eps E h L_max per freedom, with a margin of 100.
   const auto& nodes = plate.mesh().nodes;
@@ -46,32 +54,49 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
   DEL_CHECK(dt > 0, "internal error: implicit plate step dt = " << dt);
   DEL_CHECK(&start != &end, "internal error: implicit plate step: start and end alias");
   const Index n = plate_.n_dofs();
-  const double c = 4.0 / (dt * dt);
+  const AlphaParameters g(opt_.rho_inf);
+  const double c = (1 - g.am) / ((1 - g.af) * g.beta * dt * dt);
   const Eigen::VectorXd& q0 = start.s.q;
   const Eigen::VectorXd& v0 = start.s.v;
   const Eigen::VectorXd& a0 = start.a;
-  // q - (q0 + dt v0) - dt^2/4 a0 = dt^2/4 a(q): the inertia term M a(q) = c M (q - base).
-  const Eigen::VectorXd base = q0 + dt * v0 + (0.25 * dt * dt) * a0;
+  // a[n+1](q) = (q - pred) / (beta dt^2), and the inertia of the averaged balance over (1 - af),
+  // M ((1 - am) a[n+1] + am a0) / (1 - af) = c M (q - base).
+  const Eigen::VectorXd pred = q0 + dt * v0 + ((0.5 - g.beta) * dt * dt) * a0;
+  const Eigen::VectorXd base = pred - (g.am / ((1 - g.af) * c)) * a0;
+  // The start's share of the force average, af/(1 - af) F[n] (free freedoms): F[n] from the
+  // start's load and internal force, not from M a[n], which the average does not make equal.
+  Eigen::VectorXd f_start;
+  (void)plate_.internal_force(q0, f_start);
+  f_start = -f_start;
+  if (start.f.size() == n) {
+    f_start += start.f;
+  } else if (load) {  // the start's load not given: the hook's at q0
+    Eigen::VectorXd f0;
+    load(q0, f0);
+    f_start += f0;
+  }
+  const Eigen::VectorXd share = (g.af / (1 - g.af)) * dofs_.restrict(f_start);
   // Start: the given guess, else the constant-velocity predictor q0 + dt v0. Not the Taylor
-  // predictor with dt^2/2 a0: the average-acceleration rule leaves the plate's stiff membrane
-  // modes undamped, so at large amplitudes a0 carries their noise, and the Taylor start put the
-  // membrane far out of equilibrium (FX-35 tiny plate, dual run at 0.25 kg/m^3, tip plunge 0.24
-  // root chords: 15 to 27 Newton iterations a step, the limit of 25 exceeded, where q0 + dt v0
-  // needs 5 to 8).
+  // predictor with dt^2/2 a0: at large amplitudes a0 carries the noise of the stiff membrane
+  // modes, and the Taylor start put the membrane far out of equilibrium (FX-35 tiny plate, dual
+  // run at 0.25 kg/m^3, tip plunge 0.24 root chords, average acceleration: 15 to 27 Newton
+  // iterations a step, the limit of 25 exceeded, where q0 + dt v0 needs 5 to 8).
   Eigen::VectorXd q = guess ? *guess : Eigen::VectorXd(q0 + dt * v0);
   NewtonReport rep;
   f_ext_.setZero(n);
-  // Residual r(q) = f_ext(q) - dU/dq - c M (q - base) on the free freedoms and its scale.
+  // Residual r(q) = f_ext(q) - dU/dq - (c M (q - base) - share) on the free freedoms and its scale.
   auto residual = [&](const Eigen::VectorXd& qq, bool with_tangent, structure::SparseMatrix* k, double& scale) {
     if (load) load(qq, f_ext_);
     if (with_tangent)
       *k = plate_.tangent(qq, &f_int_);
     else
       (void)plate_.internal_force(qq, f_int_);
-    const Eigen::VectorXd inertia = c * dofs_.restrict(mass_ * (qq - base));
+    // The dynamic term, inertia less the start's share: M a[n+1] at rho_inf = 1 (the scale of the
+    // average-acceleration rule), whose two parts are each large and nearly cancel.
+    const Eigen::VectorXd dynamic = c * dofs_.restrict(mass_ * (qq - base)) - share;
     const Eigen::VectorXd fe = dofs_.restrict(f_ext_), fi = dofs_.restrict(f_int_);
-    scale = std::max(fe.norm() + fi.norm() + inertia.norm(), 1e-300);
-    return Eigen::VectorXd(fe - fi - inertia);
+    scale = std::max(fe.norm() + fi.norm() + dynamic.norm(), 1e-300);
+    return Eigen::VectorXd(fe - fi - dynamic);
   };
   structure::SparseMatrix k;
   double scale = 0;
@@ -107,7 +132,7 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
       }
       solver_.factorize(jac);
       DEL_CHECK(solver_.info() == Eigen::Success,
-                "implicit plate: the tangent K + 4 M / dt^2 is singular at t = " << start.s.time + dt);
+                "implicit plate: the tangent K + c M is singular at t = " << start.s.time + dt);
       have_factor_ = true;
       factor_dt_ = dt;
     }
@@ -133,10 +158,15 @@ NewtonReport ImplicitDynamics::step(const ImplicitState& start, double dt, const
     throw ComputeError(Failure::plate, os.str());
   }
   end.s.q = q;
-  end.a = c * (q - base);
+  end.a = (q - pred) / (g.beta * dt * dt);
   for (Index i = 0; i < n; ++i)
     if (dofs_.reduced(i) < 0) end.a(i) = 0;
-  end.s.v = v0 + (0.5 * dt) * (a0 + end.a);
+  end.s.v = v0 + dt * ((1 - g.gamma) * a0 + g.gamma * end.a);
+  // The load at q (the last residual evaluated was q's), for the next step's average.
+  if (load)
+    end.f = f_ext_;
+  else
+    end.f.resize(0);
   end.s.time = start.s.time + dt;
   return rep;
 }
