@@ -93,11 +93,15 @@ class Search:
         growth = g["growth_per_cycle"]
         # A response that grew from its kick into a limit cycle (or is still levelling off) has a
         # last-window growth near zero, which would read as the boundary itself: when it is not
-        # called stable or unstable and its swing more than doubled since the first cycle, it
-        # is on the flutter side, and its mean growth since the first cycle stands for it.
+        # called stable and its swing more than doubled since the first cycle, it is on the
+        # flutter side, and its mean growth since the first cycle stands for it where that is
+        # the larger. Also when classify calls it unstable: the FX-35 coarse tunnel at Mach 0.93,
+        # 0.25 kg/m^3, levelled off at 0.24 root chords after growing 28.6-fold, and its last
+        # window read unstable at +0.0064 per cycle, which put the next point of the search at
+        # 0.2365 kg/m^3, beside it, instead of near the boundary.
         env = v.get("envelope") or {}
-        saturated = (v["class"] not in ("stable", "unstable") and (env.get("ratio") or 0) > 2
-                     and env.get("growth_per_cycle") is not None)
+        saturated = (v["class"] != "stable" and (env.get("ratio") or 0) > 2
+                     and env.get("growth_per_cycle") is not None and env["growth_per_cycle"] > growth)
         if saturated:
             growth = lo = hi = env["growth_per_cycle"]
         rec = {self.var.name: float(key), "class": v["class"], "category": v.get("category", {}).get("name", ""),

@@ -6,6 +6,9 @@ s(rho) with 2 % noise) and classified by the real classify.
     fake_runner.py <bin> <case> MACH=<m> RHO=<rho>
     fake_runner.py --saturate <bin> <case> MACH=<m> RHO=<rho>   a growing response levels off at
                                                                ten times its start (a limit cycle)
+    fake_runner.py --saturate-unstable <bin> <case> MACH=<m> RHO=<rho>   the same, but its verdict
+                                       calls the levelled-off window unstable at +0.0064 per cycle
+                                       [+0.0021, +0.0108] (what classify read on a real limit cycle)
     fake_runner.py --invert-above <rho1> [--no-growth] <bin> <case> MACH=<m> RHO=<rho>
                                        above rho1 a cell inverts: the run "exits 1" leaving what
                                        delrun leaves (status.json failed, end_reason "cell inversion
@@ -44,8 +47,9 @@ def v0(mach):
 def main():
     args = sys.argv[1:]
     kind, invert_above, no_growth, failure = "growth", None, False, "cell inversion"
-    if args and args[0] == "--saturate":
-        kind, args = "saturate", args[1:]
+    unstable_window = False
+    if args and args[0] in ("--saturate", "--saturate-unstable"):
+        kind, unstable_window, args = "saturate", args[0] == "--saturate-unstable", args[1:]
     if args and args[0] in ("--invert-above", "--fail-above"):
         failure = "cell inversion" if args[0] == "--invert-above" else "flow failure"
         invert_above, args = float(args[1]), args[2:]
@@ -68,6 +72,16 @@ def main():
     subprocess.check_call([os.path.join(bin_dir, "synthetic_run"), f"{kind}:{s!r}:0.02", mach, rho, run])
     subprocess.check_call([os.path.join(bin_dir, "classify"), "-q", os.path.join(run, "history.h5"), "-o",
                            os.path.join(run, "verdict.json")], stdout=subprocess.DEVNULL)
+    if unstable_window:
+        with open(os.path.join(run, "verdict.json")) as f:
+            v = json.load(f)
+        if v["class"] != "stable" and (v.get("envelope") or {}).get("ratio", 0) > 2:
+            v["class"] = "unstable"
+            v["plunge_m"]["growth_per_cycle"] = 0.0064
+            v["plunge_m"]["growth_per_cycle_interval"] = [0.0021, 0.0108]
+            v.pop("governing", None)
+            with open(os.path.join(run, "verdict.json"), "w") as f:
+                json.dump(v, f)
     with open(os.path.join(case, "runs.log"), "a") as f:
         f.write(f"{mach} {rho}\n")
 

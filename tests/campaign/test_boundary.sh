@@ -34,12 +34,14 @@ run -q
 [[ $(wc -l < "$work/runs.log") == "$n" ]] || { echo "the repeated search ran new points"; exit 1; }
 # A response that levels off into a limit cycle above the boundary (fake_runner --saturate): the
 # densest points read a last-window growth near zero, and the search must still find the same
-# neutral density from their growth since the first cycle.
-sat=$work/saturate
+# neutral density from their growth since the first cycle; also when their verdict calls the
+# levelled-off window unstable at a small growth (-unstable).
+for variant in "" -unstable; do
+sat=$work/saturate$variant
 mkdir -p "$sat"
 $py "$src/pipelines/boundary_search.py" --mach 0.93 --rho-lo 0.02 --rho-hi 0.25 --tol 0.005 --max-runs 8 -q \
-  --case "$sat" --runner "$src/tests/campaign/fake_runner.py --saturate $bin $sat"
-$py - "$sat" <<'PY'
+  --case "$sat" --runner "$src/tests/campaign/fake_runner.py --saturate$variant $bin $sat"
+$py - "$sat" "$variant" <<'PY'
 import json, sys
 r = json.load(open(f"{sys.argv[1]}/boundary-M0.93.json"))
 rho0 = 0.06 + 2 * 0.03 ** 2
@@ -48,9 +50,10 @@ assert r["ok"], r
 assert a <= rho0 <= b and b - a <= 0.005 + 1e-12, (rho0, a, b)
 top = max(r["points"], key=lambda p: p["density"])
 assert top["grew_to_limit_cycle"] and top["growth_per_cycle"] > 0.1, top
-print(f"saturating response: neutral density {r['neutral_density']:.5f} (true {rho0:.5f}), bracket [{a:.5f}, {b:.5f}];"
+print(f"saturating response{sys.argv[2]}: neutral density {r['neutral_density']:.5f} (true {rho0:.5f}), bracket [{a:.5f}, {b:.5f}];"
       f" at {top['density']}: {top['class']}, growth since the first cycle {top['growth_per_cycle']:+.3f}")
 PY
+done
 # A cell inverts above 0.15 kg/m^3 (fake_runner --invert-above: status.json failed with the
 # delrun end reason and the verdict up to it, no verdict.json, exit 1): the search must go on,
 # count those points on the unstable side with the amplitude reached, find the same neutral
