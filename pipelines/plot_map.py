@@ -9,8 +9,12 @@ change), with the band where its interval does.
 
 For each Mach number the boundary density is the linear interpolation of the governing growth per
 cycle between the two neighbouring densities whose growths have opposite signs; the band is the
-same interpolation of the interval's ends. With three or more Mach numbers the boundary points are
-joined into a line.
+same interpolation of the interval's ends (widened to hold the boundary density where the ends
+do not bracket it). A point that grew from its kick into a limit cycle (not stable, its swing more
+than doubled since the first cycle) stands for its mean growth since the first cycle where that is
+the larger, as in the boundary search (docs/campaign.md): its levelled-off last window, near zero,
+would otherwise draw a second, false boundary above the first. With three or more Mach numbers the
+boundary points are joined into a line.
 """
 import argparse
 import csv
@@ -64,7 +68,10 @@ def boundary(rows):
             a = crossing(d0, h0, d1, h1) if h0 is not None and h1 is not None else None
             b = crossing(d0, l0, d1, l1) if l0 is not None and l1 is not None else None
             lo, hi = sorted([a if a is not None else d0, b if b is not None else d1])
-            out.append((mach, rho, lo, hi))
+            # Ends that do not bracket the crossing (growths not monotonic in between; FX-35 coarse
+            # tunnel: an interval of [+0.004, +0.45] next to one of [-0.16, +0.06]) still give a
+            # band that holds it.
+            out.append((mach, rho, min(lo, rho), max(hi, rho)))
     return out
 
 
@@ -72,9 +79,14 @@ def read(path):
     rows = []
     for r in csv.DictReader(open(path)):
         cat = r.get("category") or FROM_CLASS.get(r["class"], "undecided")
+        g, g_lo, g_hi = (number(r.get(k)) for k in ("growth_per_cycle", "growth_per_cycle_lo", "growth_per_cycle_hi"))
+        ratio, mean = number(r.get("envelope.ratio")), number(r.get("envelope.growth_per_cycle"))
+        saturated = (r["class"] != "stable" and ratio is not None and ratio > 2 and mean is not None
+                     and (g is None or mean > g))
+        if saturated:
+            g = g_lo = g_hi = mean
         rows.append({"mach": float(r["mach"]), "density": float(r["density"]), "category": cat,
-                     "g": number(r.get("growth_per_cycle")), "g_lo": number(r.get("growth_per_cycle_lo")),
-                     "g_hi": number(r.get("growth_per_cycle_hi"))})
+                     "g": g, "g_lo": g_lo, "g_hi": g_hi, "grew_to_limit_cycle": saturated})
     return rows
 
 

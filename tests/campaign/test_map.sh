@@ -1,0 +1,49 @@
+#!/bin/bash
+# The map's neutral boundary (pipelines/plot_map.py) on the verdicts of a real boundary search:
+# the FX-35 coarse tunnel at Mach 0.93 with 4-cycle points (docs/results/boundary-search.md; the
+# numbers are those of its verdicts.csv). Its growth per cycle changes sign once, between 0.11192
+# (-0.0447) and 0.11593 (+0.0638) kg/m^3, and the densest point (0.25) levelled off into a limit
+# cycle after growing 28.5-fold (last window -0.057 [-0.163, +0.063], class undecided). Expected:
+# one boundary, at the interpolated 0.11358 kg/m^3 (within 1e-5), its band holding it; not a
+# second one between 0.17103 (+0.207 [+0.004, +0.451]) and 0.25, which both made the map draw a
+# false boundary and stopped it (a band that did not hold the crossing); and a map.png written.
+set -euo pipefail
+bin=$1 src=$2
+py=/usr/bin/python3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat > "$work/verdicts.csv" <<'CSV'
+mach,density,class,category,growth_per_cycle,growth_per_cycle_lo,growth_per_cycle_hi,envelope.ratio,envelope.growth_per_cycle
+0.93,0.02,stable,stable,-0.10253,-0.10276,-0.10231,0.724,-0.1008
+0.93,0.046239,stable,stable,-0.23100,-0.23191,-0.23008,0.449,-0.2220
+0.93,0.092061,stable,stable,-0.31611,-0.32298,-0.30917,0.275,-0.2829
+0.93,0.11192,stable,stable,-0.04475,-0.04937,-0.04010,0.834,-0.0401
+0.93,0.11593,unstable,weakly_unstable,0.06378,0.05886,0.06873,1.274,0.0546
+0.93,0.1398,unstable,weakly_unstable,0.90344,0.64080,1.20813,13.511,0.6987
+0.93,0.17103,unstable,bending_torsion_flutter,0.20683,0.00405,0.45057,29.482,0.9420
+0.93,0.25,undecided,undecided,-0.05699,-0.16338,0.06292,28.489,0.7962
+CSV
+$py - "$src/pipelines" "$work/verdicts.csv" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+import plot_map
+rows = plot_map.read(sys.argv[2])
+b = plot_map.boundary(rows)
+assert len(b) == 1, b
+mach, rho, lo, hi = b[0]
+expect = 0.11192 + (0.11593 - 0.11192) * 0.04475 / (0.04475 + 0.06378)
+assert abs(rho - expect) < 1e-5, (rho, expect)
+assert lo <= rho <= hi and hi - lo < 0.004, b
+top = max(rows, key=lambda r: r["density"])
+assert top["grew_to_limit_cycle"] and abs(top["g"] - 0.7962) < 1e-9, top
+print(f"map boundary: {rho:.5f} kg/m^3 [{lo:.5f}, {hi:.5f}] (interpolated {expect:.5f}); the limit cycle at 0.25 "
+      f"stands for {top['g']:+.3f} per cycle")
+# Without the limit-cycle rule the 0.25 point's window would make a second crossing whose band
+# ends do not bracket it: the band must still hold it.
+rows[-1].update(g=-0.05699, g_lo=-0.16338, g_hi=0.06292)
+rows[-2].update(g=0.20683, g_lo=0.00405, g_hi=0.45057)
+b2 = plot_map.boundary(rows)
+assert len(b2) == 2 and all(l <= r <= h for _, r, l, h in b2), b2
+PY
+$py "$src/pipelines/plot_map.py" "$work/verdicts.csv" -o "$work/map.png"
+test -s "$work/map.png"
