@@ -18,6 +18,11 @@ is resumed by its make rule.
 
 The CPU time of every variant (user + system of all its child processes, summed over the
 sessions that worked on it) is kept in <out>/<name>/cpu.json and reported in the table.
+
+The table lists every variant of the study, whichever --only ran: a variant without a search in
+--out (not run here, or its run folders gone, as on a new machine) keeps its row of the existing
+--csv when that row has the same changes, so results recorded in docs/results/ are not lost by
+running a few variants again.
 Exit 0 when every variant selected has its boundary, 1 when one failed or was not reached,
 2 on bad arguments.
 """
@@ -102,6 +107,31 @@ def collect(name, assigns, a):
     return row
 
 
+def previous_rows(path):
+    """The rows of an existing table CSV, by variant, with their numbers as numbers."""
+    if not path or not os.path.exists(path):
+        return {}
+    out = {}
+    for r in csv.DictReader(open(path, newline="")):
+        row = dict(r)
+        for k in ("neutral_density", "uncertainty", "bracket_lo", "bracket_hi", "cpu_hours"):
+            row[k] = float(row[k]) if row.get(k) else None
+        row["runs"] = int(row["runs"]) if row.get("runs") else None
+        out[row["variant"]] = row
+    return out
+
+
+def keep_recorded(rows, previous):
+    """A row not run here stands for the recorded one of the same variant and changes."""
+    kept = []
+    for r in rows:
+        old = previous.get(r["variant"])
+        if r["state"] == "not run" and old and old.get("changes") == r["changes"] and old.get("state") != "not run":
+            r = {k: old.get(k, r[k]) for k in r}
+        kept.append(r)
+    return kept
+
+
 def fmt(x, spec):
     return "" if x is None else format(x, spec)
 
@@ -151,6 +181,7 @@ def main():
     if not os.path.exists(a.study):
         ap.error(f"no study file {a.study}")
     variants = read_study(a.study)
+    every = variants
     if a.only:
         wanted = a.only.split(",")
         unknown = [w for w in wanted if w not in {v[0] for v in variants}]
@@ -168,9 +199,10 @@ def main():
                 break
             if run_variant(name, assigns, a, log) != 0:
                 status = 1
-    rows = [collect(n, v, a) for n, v in variants]
+    selected = {n for n, _ in variants}
+    rows = keep_recorded([collect(n, v, a) for n, v in every], previous_rows(a.csv))
     write_outputs(rows, a)
-    if any(r["state"] != "done" for r in rows):
+    if any(r["state"] != "done" for r in rows if r["variant"] in selected):
         status = 1
     return status
 
